@@ -13,6 +13,11 @@ LearnedPolicyController::LearnedPolicyController(std::unique_ptr<LearnedGraspPol
       tokens_(Eigen::MatrixXd::Zero(kVisualTokens, kVisualChannels)),
       code_(Eigen::VectorXd::Zero(kTactileDim)) {
   if (!policy_) throw InputError("", "policy", "a learned policy plug-in is required (got none)");
+  if (!kin_.hasFrame(config.sensor_frame)) {
+    throw InputError(robot.source_path, "sensor_frame", "the F/T frame '" + config.sensor_frame + "' is not on the arm chain");
+  }
+  const SubtreeMass tool = subtreeMass(robot, config.sensor_frame);  // weight removed at every orientation
+  ft_.setToolGravity(tool.mass_kg, tool.com_m);
 }
 
 void LearnedPolicyController::reset(const GraspTask& task) {
@@ -27,7 +32,10 @@ void LearnedPolicyController::reset(const GraspTask& task) {
 ControlCommand LearnedPolicyController::update(TimeUs now_us, const SensorInbox& inbox) {
   const double dt = last_us_ < 0 ? toSeconds(config_.control_period_us) : toSeconds(now_us - last_us_);
   last_us_ = now_us;
-  for (const WrenchMsg& w : inbox.wrenches) ft_.update(w);
+  PolicyObservation obs;
+  for (int i = 0; i < 6; ++i) obs.q(i) = inbox.joints.q_rad[i], obs.qd(i) = inbox.joints.dq_rad_s[i];
+  const Eigen::Matrix3d R_WS = kin_.framePose(obs.q, config_.sensor_frame).linear();
+  for (const WrenchMsg& w : inbox.wrenches) ft_.update(w, R_WS);
   for (const TactileMsg& t : inbox.tactile) {
     if (t.finger == 0 || t.finger == 1) pads_[t.finger] = t, has_pad_[t.finger] = true;
   }
@@ -39,10 +47,8 @@ ControlCommand LearnedPolicyController::update(TimeUs now_us, const SensorInbox&
   for (int k = 0; k < 2; ++k) ti.pad[k] = has_pad_[k] ? &pads_[k] : nullptr;
   ti.ft = &ft_;
   tactile_.encode(ti, code_);
-  PolicyObservation obs;
   obs.now_us = now_us;
   obs.inbox = &inbox;
-  for (int i = 0; i < 6; ++i) obs.q(i) = inbox.joints.q_rad[i], obs.qd(i) = inbox.joints.dq_rad_s[i];
   obs.X_WT = kin_.tipPose(obs.q);
   obs.visual_tokens = has_visual_ ? &tokens_ : nullptr;
   obs.tactile_code = &code_;

@@ -12,9 +12,17 @@ void WrenchHistoryEncoder::reset() {
   tare_.setZero();
 }
 
-void WrenchHistoryEncoder::update(const WrenchMsg& msg) {
+void WrenchHistoryEncoder::setToolGravity(double mass_kg, const Eigen::Vector3d& com_S_m) {
+  tool_mass_kg_ = mass_kg;
+  tool_com_S_ = com_S_m;
+}
+
+void WrenchHistoryEncoder::update(const WrenchMsg& msg, const Eigen::Matrix3d& R_WS) {
+  // The tool's weight pulls the sensor along -z_W; its moment about S acts at the tool's COM.
+  constexpr double kGravity_m_s2 = 9.81;
+  const Eigen::Vector3d f_tool_S = R_WS.transpose() * Eigen::Vector3d(0, 0, -tool_mass_kg_ * kGravity_m_s2);
   Vector6d x;
-  x << msg.force_S_N, msg.torque_S_Nm;
+  x << msg.force_S_N - f_tool_S, msg.torque_S_Nm - tool_com_S_.cross(f_tool_S);
   if (!has_data_) {
     for (Vector6d& h : h_) h = x;  // start at the first sample, not at zero (no fake transient)
     has_data_ = true;

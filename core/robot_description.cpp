@@ -1,6 +1,7 @@
 #include "core/robot_description.h"
 
 #include <algorithm>
+#include <map>
 
 #include "core/error.h"
 
@@ -47,6 +48,25 @@ double RobotDescription::totalMass() const {
   double m = 0;
   for (const auto& l : links) m += l.mass_kg;
   return m;
+}
+
+SubtreeMass subtreeMass(const RobotDescription& robot, const std::string& link) {
+  robot.link(link);  // throws with the name when there is no such link
+  // Links are in tree order, so a parent's pose (relative to `link`) is known before its children's.
+  std::map<std::string, Eigen::Isometry3d> X_SL{{link, Eigen::Isometry3d::Identity()}};
+  for (const JointDescription& j : robot.joints) {
+    const auto parent = X_SL.find(j.parent_link);
+    if (parent != X_SL.end()) X_SL[j.child_link] = parent->second * j.X_PJ;
+  }
+  SubtreeMass out;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (const auto& [name, X] : X_SL) {
+    const LinkDescription& l = robot.link(name);
+    out.mass_kg += l.mass_kg;
+    moment += l.mass_kg * (X * l.com_L());
+  }
+  if (out.mass_kg > 0) out.com_m = moment / out.mass_kg;
+  return out;
 }
 
 }  // namespace twin

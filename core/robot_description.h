@@ -77,4 +77,14 @@ struct RobotDescription {
   double totalMass() const;
 };
 
+/// Mass and centre of mass of everything rigidly or jointly carried by `link` (the link itself
+/// and its whole subtree), with every joint below it at 0. This is what a wrist F/T sensor at
+/// `link` carries as its tool: its weight must be removed from the reading at the current
+/// orientation, not only at the orientation where the sensor was tared.
+struct SubtreeMass {
+  double mass_kg = 0;
+  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();  ///< in `link`'s frame
+};
+SubtreeMass subtreeMass(const RobotDescription& robot, const std::string& link);
+
 }  // namespace twin

@@ -57,7 +57,7 @@ TEST(TactileEncoder, Has64DimsFromPadsAndFtAndIsDeterministic) {
   for (int i = 0; i < 100; ++i) {
     w.capture_us = 500 * i;
     w.force_S_N = Eigen::Vector3d(0, 0, i < 50 ? 1.0 : 2.0);
-    ft.update(w);
+    ft.update(w, Eigen::Matrix3d::Identity());
   }
   TactileInputs in;
   in.pad[0] = &p0, in.pad[1] = &p1, in.ft = &ft;
@@ -84,7 +84,7 @@ TEST(WrenchHistoryEncoder, TaresAndEstimatesThePayload) {
     for (int i = 0; i < n; ++i, t += 500) {
       w.capture_us = t;
       w.force_S_N = Eigen::Vector3d(0, 0, fz);
-      ft.update(w);
+      ft.update(w, Eigen::Matrix3d::Identity());
     }
   };
   feed(-9.0, 4000);  // the gripper's own weight (sensor z up here)
@@ -94,6 +94,46 @@ TEST(WrenchHistoryEncoder, TaresAndEstimatesThePayload) {
   double code[WrenchHistoryEncoder::kCodeDim];
   ft.encode(code);
   EXPECT_NEAR(code[2], -1.5 / WrenchHistoryEncoder::kForceScale_N, 1e-3);
+}
+
+// A tool of known mass tilts after the tare: the reading changes by its weight's rotation, and
+// the gravity compensation must keep the tared wrench at zero (no phantom external load). Without
+// the tool model the same tilt reads as a load of m g sin(tilt).
+TEST(WrenchHistoryEncoder, AWristTiltAfterTheTareIsNoExternalLoad) {
+  const double m = 1.2, g = 9.81;
+  const Eigen::Vector3d com_S(0.01, -0.02, 0.08);
+  const Eigen::Vector3d bias_f(0.3, -0.2, 0.5), bias_t(0.01, 0.02, -0.01);
+  auto reading = [&](const Eigen::Matrix3d& R_WS) {
+    WrenchMsg w;
+    const Eigen::Vector3d f = R_WS.transpose() * Eigen::Vector3d(0, 0, -m * g);
+    w.force_S_N = f + bias_f;
+    w.torque_S_Nm = com_S.cross(f) + bias_t;
+    return w;
+  };
+  const Eigen::Matrix3d down = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d tilted = down * Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
+  for (const bool compensated : {true, false}) {
+    WrenchHistoryEncoder ft;
+    if (compensated) ft.setToolGravity(m, com_S);
+    TimeUs t = 0;
+    auto feed = [&](const Eigen::Matrix3d& R, int n) {
+      for (int i = 0; i < n; ++i, t += 500) {
+        WrenchMsg w = reading(R);
+        w.capture_us = t;
+        ft.update(w, R);
+      }
+    };
+    feed(down, 4000);
+    ft.tare();
+    feed(tilted, 6000);
+    const Vector6d tared = ft.taredWrench_S(WrenchHistoryEncoder::kNumScales - 1);
+    if (compensated) {
+      EXPECT_LT(tared.head<3>().norm(), 1e-6);
+      EXPECT_LT(tared.tail<3>().norm(), 1e-6);
+    } else {
+      EXPECT_NEAR(tared.head<3>().norm(), 2 * m * g * std::sin(0.15), 1e-3);  // chord of the rotated weight
+    }
+  }
 }
 
 TEST(Alignment, AttentionWeightsSumToOneAndFollowTheContactMask) {
