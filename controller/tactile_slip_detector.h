@@ -4,6 +4,11 @@
 // gross slip of the whole contact instead shows as shear that keeps changing while the normal
 // force is steady (when the force changes, shear changes with it without any slip). The score
 // combines both; > 1 means slipping.
+//
+// The indicator counts against its own slow baseline, not against zero: a soft object's surface
+// spreads radially over the gel as it is squeezed, and that non-rigid field is flagged by the
+// sensor's rigid-motion residual without any slip (measured on the default 40 kPa foam ball: 0.8 to
+// 0.95 throughout a static squeeze, which read as constant slip). Slip is what changes it.
 #include <Eigen/Core>
 
 #include "core/messages.h"
@@ -15,6 +20,7 @@ struct SlipDetectorSettings {
   double shear_rate_threshold_mm_s = 3.0;  ///< shear speed at which the score is 1 (force steady)
   double steady_force_rate_N_s = 4.0;      ///< |dF/dt| below this counts as a steady force
   double filter_tau_s = 0.03;              ///< low-pass of the rates (tactile frames are noisy)
+  double indicator_baseline_tau_s = 1.0;   ///< slow average the indicator is compared against
 };
 
 class TactileSlipDetector {
@@ -35,6 +41,7 @@ class TactileSlipDetector {
     Eigen::Vector2d prev_shear = Eigen::Vector2d::Zero();
     double prev_force = 0;
     double shear_rate = 0, force_rate = 0;  // filtered, mm/s and N/s
+    double indicator_baseline = 0;          // slow average of the slip indicator in this contact
     double score = 0;
   };
   SlipDetectorSettings settings_;

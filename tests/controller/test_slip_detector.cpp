@@ -1,0 +1,63 @@
+// The tactile slip detector: a steady (even high) slip indicator from a static squeeze is no slip,
+// a rise of the indicator is, and so is shear that keeps moving while the normal force is steady.
+#include <gtest/gtest.h>
+
+#include "controller/tactile_slip_detector.h"
+
+namespace twin {
+namespace {
+
+TactileMsg frame(TimeUs t, double indicator, double shear_x_mm, double force_N) {
+  TactileMsg m;
+  m.finger = 0;
+  m.capture_us = t;
+  m.in_contact = true;
+  m.slip_indicator = indicator;
+  m.mean_shear_mm = Eigen::Vector2d(shear_x_mm, 0);
+  m.normal_force_estimate_N = force_N;
+  return m;
+}
+
+constexpr TimeUs kFrame_us = 33000;  // 30 Hz
+
+TEST(TactileSlipDetector, AHighButSteadyIndicatorIsNoSlipAndARiseIs) {
+  TactileSlipDetector d;
+  TimeUs t = 0;
+  // A soft object squeezed: the non-rigid spreading field keeps the indicator at 0.9 (3 s).
+  for (int i = 0; i < 90; ++i, t += kFrame_us) d.update(frame(t, 0.9, 0.2, 3.0));
+  EXPECT_LT(d.score(), 0.1);
+  EXPECT_FALSE(d.slipping());
+  // Partial slip spreads: the indicator climbs back toward 1 over a few frames... from a lower level.
+  TactileSlipDetector e;
+  t = 0;
+  for (int i = 0; i < 90; ++i, t += kFrame_us) e.update(frame(t, 0.3, 0.2, 3.0));
+  for (int i = 0; i < 3; ++i, t += kFrame_us) e.update(frame(t, 0.9, 0.2, 3.0));
+  EXPECT_GT(e.score(), 1.0);
+}
+
+TEST(TactileSlipDetector, ShearThatKeepsMovingAtSteadyForceIsSlipButNotWhileTheForceChanges) {
+  TactileSlipDetector steady, loading;
+  TimeUs t = 0;
+  double shear = 0;
+  for (int i = 0; i < 30; ++i, t += kFrame_us, shear += 0.005 * 33) {  // 5 mm/s
+    steady.update(frame(t, 0.2, shear, 3.0));
+    loading.update(frame(t, 0.2, shear, 3.0 + 0.33 * i));  // 10 N/s: shear follows the force
+  }
+  EXPECT_GT(steady.score(), 1.0);
+  EXPECT_LT(loading.score(), 1.0);
+}
+
+TEST(TactileSlipDetector, ANewContactStartsANewBaseline) {
+  TactileSlipDetector d;
+  TimeUs t = 0;
+  for (int i = 0; i < 60; ++i, t += kFrame_us) d.update(frame(t, 0.1, 0, 2.0));
+  TactileMsg off = frame(t, 0, 0, 0);
+  off.in_contact = false;
+  d.update(off);
+  t += kFrame_us;
+  for (int i = 0; i < 60; ++i, t += kFrame_us) d.update(frame(t, 0.8, 0, 2.0));
+  EXPECT_LT(d.score(), 0.1);
+}
+
+}  // namespace
+}  // namespace twin
