@@ -44,6 +44,10 @@ AdaptiveGraspController::AdaptiveGraspController(const MethodFlags& flags, const
   if (!kin_.hasFrame(config.sensor_frame)) {
     throw InputError(robot.source_path, "sensor_frame", "the F/T frame '" + config.sensor_frame + "' is not on the arm chain");
   }
+  // The tool the sensor carries (gripper body, fingers, pads) from the robot model, so its weight is
+  // removed at the current orientation (wrench_history_encoder.h says why taring is not enough).
+  const SubtreeMass tool = subtreeMass(robot, config.sensor_frame);
+  ft_.setToolGravity(tool.mass_kg, tool.com_m);
   if (flags_.use_semantics) {
     if (config.prior_table) {
       table_ = config.prior_table;
@@ -131,7 +135,7 @@ void AdaptiveGraspController::handleFrame(const CameraFrameMsg& frame) {
 
 void AdaptiveGraspController::ingest(const SensorInbox& inbox) {
   if (flags_.use_ft) {
-    for (const WrenchMsg& w : inbox.wrenches) ft_.update(w);
+    for (const WrenchMsg& w : inbox.wrenches) ft_.update(w, X_WS_.linear());
   }
   if (flags_.use_gelsight) {
     for (const TactileMsg& t : inbox.tactile) {
@@ -179,7 +183,11 @@ void AdaptiveGraspController::computeForceTargets() {
   const bool sensed = flags_.use_gelsight;
   const double k = sensed ? stiffness_.stiffness() : expectedStiffness_N_m(prior_.youngs_modulus_Pa, config_.nominal_contact_area_m2, w0);
   const StrainBand band = allowedCompressiveStrain(prior_.tolerance);
-  const double strain = band.lo + config_.squeeze_fraction * (band.hi - band.lo);
+  // Target strain: a fraction of the band's lower edge, the strain the object is declared to survive
+  // for certain. The band's top is the damage limit (f_limit below), never a target: the prior's
+  // stiffness can be off by the catalog's 2-4x spread, and under a force target the strain scales
+  // with 1/k. For very_low objects (lower edge 0) the hold force alone sets f_d.
+  const double strain = config_.squeeze_fraction * band.lo;
   const double f_squeeze = k * strain * w0;
   // Mass: measured after lift-off; before that, the perceived box volume half-filled at the
   // nominal density (a deliberately rough guess that only sets a floor on the force).
@@ -458,6 +466,7 @@ ControlCommand AdaptiveGraspController::update(TimeUs now_us, const SensorInbox&
   in.V_ref = ref.V;
   in.A_ref = ref.A;
   in.F_ext = externalWrench_W();
+  diag_.F_ext = in.F_ext;
   // f_d: the payload we expect to carry (so the arm does not sag under it) plus the bounded
   // semantic term beta P Phi.
   if (flags_.use_ft && payload_N_ > 0 && (sm_.state() == GraspState::kLift || sm_.state() == GraspState::kHoldTransport)) {

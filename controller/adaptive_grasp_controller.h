@@ -30,6 +30,7 @@ struct ControllerDiagnostics {
   bool fusion_ready = false;             ///< Phi(s) available (after the fusion latency)
   Vector6d x_e = Vector6d::Zero();       ///< pose error against the reference [rad; m]
   Vector6d semantic_wrench = Vector6d::Zero();
+  Vector6d F_ext = Vector6d::Zero();     ///< external wrench at the tcp from the tared F/T, world frame [N m; N]
   Vector6d K = Vector6d::Zero();         ///< stiffness in use
   bool torque_clamped = false;
   PerceivedObject object;

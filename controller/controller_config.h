@@ -50,7 +50,7 @@ struct ControllerConfig {
   SlipDetectorSettings slip;
   AlignmentSettings alignment;
   double nominal_contact_area_m2 = 3.0e-4;  ///< contact area before the pads measure one
-  double squeeze_fraction = 0.4;     ///< target strain = lo + fraction (hi - lo) of the delta band
+  double squeeze_fraction = 0.25;    ///< target strain = fraction x the delta band's lower edge
   double hold_safety_factor = 2.0;   ///< f_hold = factor m g / (2 mu)
   double min_grip_force_N = 0.5, max_grip_force_N = 40.0;
   double contact_force_N = 0.5;      ///< closing force until both pads touch

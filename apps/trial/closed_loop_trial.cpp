@@ -66,6 +66,14 @@ JointStateMsg readJoints(const RobotMultibody& robot, const Vector6d& tau, TimeU
 
 constexpr TimeUs kControlPeriod_us = 2000;
 
+/// "from->to: reason", with commas replaced so the text stays one CSV cell.
+std::string transitionText(const TransitionRecord& r) {
+  std::string s = std::string(graspStateName(r.from)) + "->" + graspStateName(r.to) + ": " + r.reason;
+  for (char& c : s)
+    if (c == ',') c = ';';
+  return s;
+}
+
 }  // namespace
 
 EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOptions& options, std::ostream& trace,
@@ -102,7 +110,8 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
   describeTrial(scenario, scene, sum);
   sum.method = options.method;
   trace << "t_s,state,q1,q2,q3,q4,q5,q6,tcp_x,tcp_y,tcp_z,finger_l_m,finger_r_m,pad_force_l_N,pad_force_r_N,"
-           "obj_x,obj_y,obj_z,f_desired_N,f_measured_N,pose_err_mm\n";
+           "obj_x,obj_y,obj_z,f_desired_N,f_measured_N,pose_err_mm,"
+           "ref_err_x_mm,ref_err_y_mm,ref_err_z_mm,ref_err_deg,f_ext_x_N,f_ext_y_N,f_ext_z_N,slip_score,transition\n";
 
   DelayLine<ControlCommand> command_line(sensors.timing.controller_latency_us);
   ControlCommand active;  // zero torques and an open gripper until the first command arrives
@@ -111,8 +120,8 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
   const TimeUs end_us = fromSeconds(options.max_duration_s);
   const TimeUs trace_period_us = std::max<TimeUs>(world.settings().step_us, fromSeconds(1.0 / scenario.trace_rate_hz));
   double pose_sq_mm = 0, pose_sq_deg = 0, force_err = 0;
-  int pose_n = 0, force_n = 0;
-  char line[512];
+  int pose_n = 0, force_n = 0, transitions_logged = 0;
+  char line[1024];
   while (world.time() < end_us && !controller->finished()) {
     const TimeUs t = world.time();
     if (t % kControlPeriod_us == 0) {
@@ -140,17 +149,35 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
     const std::string state = controller->stateName();
     const bool in_hold = state == "hold_transport";
     const bool in_contact_window = state == "load" || state == "lift" || in_hold || state == "place";
+    // Every state transition gets its own trace row ("from->to: reason"), whatever the trace rate.
+    std::string transitions;
+    if (const TransitionLog* log = transitionLog(*controller); log && log->total() > transitions_logged) {
+      const int fresh = std::min(log->total() - transitions_logged, log->size());
+      for (int i = log->size() - fresh; i < log->size(); ++i) {
+        const TransitionRecord& r = log->at(i);
+        transitions += (transitions.empty() ? "" : " | ") + transitionText(r);
+        if (progress) *progress << "  t = " << toSeconds(r.t_us) << " s: " << transitionText(r) << std::endl;
+      }
+      transitions_logged = log->total();
+    }
     const bool trace_due = world.time() % trace_period_us == 0;
-    if (!trace_due && !in_hold) continue;
+    const bool trace_row = trace_due || !transitions.empty();
+    if (!trace_row && !in_hold) continue;
     const GroundTruthSample gt = observer.sample(toSeconds(world.time()), world.nodeContacts(), trace_due);
     const Eigen::Isometry3d X_WT = robot.linkPose("tcp");
-    outcome.add(gt, X_WT, in_hold, trace_due);
+    if (trace_due || in_hold) outcome.add(gt, X_WT, in_hold, trace_due);  // the evaluator's own schedule
     double f_d = 0, f_meas = 0, pose_err = 0;
+    Eigen::Vector3d ref_err_mm = Eigen::Vector3d::Zero(), f_ext = Eigen::Vector3d::Zero();
+    double ref_err_deg = 0, slip_score = 0;
     if (adaptive) {
       const ControllerDiagnostics& d = adaptive->diagnostics();
       f_d = d.f_desired_N;
       f_meas = d.f_measured_N;
       pose_err = d.x_e.tail<3>().norm() * 1e3;
+      ref_err_mm = d.x_e.tail<3>() * 1e3;
+      ref_err_deg = d.x_e.head<3>().norm() * 180.0 / M_PI;
+      slip_score = d.slip_score;
+      f_ext = d.F_ext.tail<3>();
       if (in_contact_window && trace_due) {
         pose_sq_mm += pose_err * pose_err;
         pose_sq_deg += std::pow(d.x_e.head<3>().norm() * 180.0 / M_PI, 2);
@@ -161,14 +188,15 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
         ++force_n;
       }
     }
-    if (trace_due) {
+    if (trace_row) {
       const Vector6d q = robot.armPositions();
       const Eigen::Vector2d fq = robot.fingerPositions();
       std::snprintf(line, sizeof line,
-                    "%.4f,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g\n",
+                    "%.4f,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%s\n",
                     toSeconds(world.time()), state.c_str(), q[0], q[1], q[2], q[3], q[4], q[5], X_WT.translation().x(),
                     X_WT.translation().y(), X_WT.translation().z(), fq[0], fq[1], gt.finger[0].force_W.norm(),
-                    gt.finger[1].force_W.norm(), gt.com_W.x(), gt.com_W.y(), gt.com_W.z(), f_d, f_meas, pose_err);
+                    gt.finger[1].force_W.norm(), gt.com_W.x(), gt.com_W.y(), gt.com_W.z(), f_d, f_meas, pose_err,
+                    ref_err_mm.x(), ref_err_mm.y(), ref_err_mm.z(), ref_err_deg, f_ext.x(), f_ext.y(), f_ext.z(), slip_score, transitions.c_str());
       trace << line;
       if (progress && world.time() % fromSeconds(1.0) == 0)
         *progress << "  t = " << toSeconds(world.time()) << " s, " << options.method << " controller in " << state
