@@ -11,6 +11,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "calibration/calibration_model_io.h"
@@ -22,6 +23,10 @@
 #include "calibration/leave_one_out.h"
 #include "calibration/report_writer.h"
 #include "calibration/trial_log_format.h"
+#include "calibration/twin/hertz_check.h"
+#include "calibration/twin/trial_replay.h"
+#include "calibration/twin/twin_squeeze_setup.h"
+#include "calibration/atomic_file.h"
 #include "core/error.h"
 
 namespace cal = twin::calibration;
@@ -40,6 +45,14 @@ struct CalibrateArgs {
   std::vector<std::string> extra_trials;
   double node_step_N = 0.5;
   int repeat = 3;
+  std::string fruits;           // replay: "kiwi,mango" (empty: every category)
+  int max_trials = 0;           // replay: first N trials per category in trials.csv order (0: all)
+  std::string modulus = "twin"; // replay: which E goes into the simulated squeeze
+  // squeeze-check: one simulated squeeze against Hertz
+  double radius_mm = 25.0, youngs_Pa = 2.7e5, density = 0, poisson = 0.3, closure_mm = 3.0, pad_friction = 0.8, rate_mm_s = 10.0;
+  int cells = 8;
+  double polar_grading = 0.3, depth_grading = 0.6;
+  bool full_sphere = false;
 };
 
 double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
@@ -216,6 +229,62 @@ void runBench(const CalibrateArgs& a) {
               seconds(s, std::chrono::steady_clock::now()), best);
 }
 
+/// `replay`: every selected real trial squeezed again by the Bullet twin with its fitted modulus
+/// (calibration/twin/trial_replay.h); per-trial CSV to --out, per-category summary on stdout,
+/// progress on stderr.
+void runReplay(const CalibrateArgs& a) {
+  LoadedData d = loadData(a);
+  std::optional<cal::CalibrationModel> model;
+  if (!a.model.empty()) model = cal::readCalibrationModel(a.model);
+  std::map<std::string, std::vector<const cal::SqueezeTrial*>> by_category;
+  for (const auto& t : d.trials) by_category[t.category].push_back(&t);
+  std::vector<std::string> wanted;
+  std::stringstream ss(a.fruits);
+  for (std::string item; std::getline(ss, item, ',');) {
+    if (item.empty()) continue;
+    if (!by_category.count(item)) throw twin::InputError("--fruit", item, "no trials of this category in " + d.fruit_dir);
+    wanted.push_back(item);
+  }
+  if (wanted.empty())
+    for (const auto& [name, list] : by_category) wanted.push_back(name);
+  const cal::ReplayModulus modulus = a.modulus == "hertz" ? cal::ReplayModulus::hertz : cal::ReplayModulus::twin;
+  std::vector<cal::CategoryReplay> results;
+  for (const std::string& name : wanted) {
+    std::vector<const cal::SqueezeTrial*> list = by_category[name];
+    if (a.max_trials > 0 && static_cast<int>(list.size()) > a.max_trials) list.resize(static_cast<std::size_t>(a.max_trials));
+    cal::SqueezeGeometry g = cal::defaultSqueezeGeometry(name);
+    if (model) {
+      auto it = model->categories.find(name);
+      if (it == model->categories.end()) throw twin::InputError(a.model, "categories", "has no category '" + name + "'");
+      g = it->second.geometry;
+    }
+    results.push_back(cal::replayCategory(name, list, g, modulus, &std::cerr));
+  }
+  cal::writeFileAtomically(a.out, cal::formatReplayCsv(results, modulus));
+  std::printf("fruit,radius_mm,trials,replayed,reference_E_Pa,median_rms_N,mean_rms_N,p90_rms_N,median_rms_over_peak,"
+              "median_E_twin_over_E_hertz,median_twin_pressure_at_rupture_kPa\n");
+  for (const auto& c : results) {
+    std::printf("%s,%.1f,%zu,%d,%.3g,%.4f,%.4f,%.4f,%.4f,%.4f,%.4g\n", c.category.c_str(), c.geometry.object_radius_mm,
+                c.trials.size(), c.ok, c.reference_E_Pa, c.rms_N.median, c.rms_N.mean, c.rms_N.p90,
+                c.rms_over_peak.median, c.twin_over_hertz_E.median, c.twin_pressure_at_rupture_kPa.median);
+  }
+  std::printf("per-trial replay (modulus: %s): %s\n", cal::toString(modulus).c_str(), a.out.c_str());
+}
+
+/// `squeeze-check`: one Bullet squeeze of the declared set-up (or a variant) against Hertz.
+void runSqueezeCheck(const CalibrateArgs& a) {
+  const cal::SqueezeGeometry g{a.radius_mm, a.poisson, "squeeze-check"};
+  cal::SphereSqueezeSpec spec = cal::twinCalibrationSqueeze(g, a.youngs_Pa, a.closure_mm);
+  spec.mesh.cells = a.cells;
+  spec.mesh.polar_grading = a.polar_grading;
+  spec.mesh.depth_grading = a.depth_grading;
+  spec.mesh.hemisphere = !a.full_sphere;
+  spec.pad_friction = a.pad_friction;
+  spec.closure_rate_m_s = a.rate_mm_s * 1e-3;
+  if (a.density > 0) spec.material.density_kg_m3 = a.density;
+  std::cout << cal::formatHertzCheck(cal::checkAgainstHertz(spec), spec);
+}
+
 std::string joinArgs(const std::string& sub, const CalibrateArgs& a) {
   std::string s = "twin calibrate " + sub;
   if (!a.data_dir.empty()) s += " --data " + a.data_dir;
@@ -271,6 +340,38 @@ void addCalibrateCommand(CLI::App& app) {
   bench->add_option("--data", args->data_dir, data_help);
   bench->add_option("--repeat", args->repeat, "Number of timed fits")->check(CLI::PositiveNumber);
   bench->callback([args] { guarded([&] { runBench(*args); }); });
+
+  CLI::App* replay = cal_cmd->add_subcommand(
+      "replay", "Squeeze each real trial's fitted object in the Bullet twin and compare force-compression curves "
+                "(per-trial CSV to --out, per-fruit RMS summary on stdout)");
+  replay->add_option("--data", args->data_dir, data_help);
+  replay->add_option("--model", args->model, "Model file from `twin calibrate fit`: take each fruit's geometry from it");
+  replay->add_option("--fruit", args->fruits, "Categories to replay, e.g. kiwi,mango (default: all)");
+  replay->add_option("--trials", args->max_trials, "Replay the first N trials of each fruit in trials.csv order (default: all)")
+      ->check(CLI::PositiveNumber);
+  replay->add_option("--modulus", args->modulus,
+                     "twin: E fitted against the twin's own contact law (default); hertz: the Hertz-mapped E of the catalog")
+      ->check(CLI::IsMember({"twin", "hertz"}));
+  replay->add_option("--out", args->out, "Per-trial CSV to write")->required();
+  replay->callback([args] { guarded([&] { runReplay(*args); }); });
+
+  CLI::App* check = cal_cmd->add_subcommand(
+      "squeeze-check", "One Bullet squeeze of a sphere between two flat pads against Hertz (defaults: the set-up "
+                       "the replay and the twin recovery test use)");
+  check->add_option("--radius-mm", args->radius_mm, "Sphere radius, mm")->check(CLI::PositiveNumber);
+  check->add_option("--modulus-Pa", args->youngs_Pa, "Young's modulus, Pa")->check(CLI::PositiveNumber);
+  check->add_option("--poisson", args->poisson, "Poisson ratio")->check(CLI::Range(0.0, 0.49));
+  check->add_option("--closure-mm", args->closure_mm, "Closure at the end of the ramp (both contacts), mm")
+      ->check(CLI::PositiveNumber);
+  check->add_option("--cells", args->cells, "Cells across the underlying cube-sphere (even)")->check(CLI::PositiveNumber);
+  check->add_option("--polar-grading", args->polar_grading, "Surface spacing at the poles relative to uniform, (0, 1]");
+  check->add_option("--depth-grading", args->depth_grading, "Thinning of the surface layer at the poles, [0, 1)");
+  check->add_flag("--full", args->full_sphere, "Simulate the full sphere instead of the hemisphere on its mirror plane");
+  check->add_option("--pad-friction", args->pad_friction, "Pad friction coefficient")->check(CLI::NonNegativeNumber);
+  check->add_option("--density", args->density, "Density, kg/m^3 (default: the declared set-up's)")
+      ->check(CLI::PositiveNumber);
+  check->add_option("--rate-mm-s", args->rate_mm_s, "Closing speed, mm/s")->check(CLI::PositiveNumber);
+  check->callback([args] { guarded([&] { runSqueezeCheck(*args); }); });
 }
 
 #endif  // TWIN_HAVE_CALIBRATION

@@ -24,7 +24,7 @@ foreach(dir ${TWIN_TEST_LABEL_DIRS})
       add_dependencies(${name} twin)  # these tests run the command line as a user would
     endif()
     if(label STREQUAL "calibration")
-      target_link_libraries(${name} PRIVATE twin_calibration)
+      target_link_libraries(${name} PRIVATE twin_calibration twin_calibration_sim)
     endif()
     if(label STREQUAL "controller")
       target_link_libraries(${name} PRIVATE twin_controller)

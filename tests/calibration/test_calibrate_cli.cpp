@@ -12,51 +12,13 @@
 
 #include "calibration/data_location.h"
 #include "calibration/fruit_trial_reader.h"
+#include "cli_fixture.h"
 
 namespace cal = twin::calibration;
 namespace fs = std::filesystem;
-
-namespace {
-
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-};
-
-RunResult run(const std::string& args) {
-  const std::string cmd = std::string(TWIN_TWIN_EXE) + " " + args + " 2>&1";
-  RunResult r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-class RealData : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto dir = cal::findFruitSqueezeDir();
-    if (!dir) {
-      GTEST_SKIP() << "real fruit-squeeze data not found under " << cal::resolveDataDir()
-                   << " (set TWIN_DATA_DIR or place the data at ../shared/data)";
-    }
-    fruit_dir_ = *dir;
-    tmp_ = fs::temp_directory_path() / ("twin_cal_cli_" + std::to_string(::getpid()));
-    fs::create_directories(tmp_);
-  }
-  void TearDown() override {
-    if (!tmp_.empty()) fs::remove_all(tmp_);
-  }
-  std::string data_root() const { return fs::path(fruit_dir_).parent_path().string(); }
-  std::string fruit_dir_;
-  fs::path tmp_;
-};
-
-}  // namespace
+using cli_fixture::RealData;
+using cli_fixture::RunResult;
+using cli_fixture::run;
 
 TEST_F(RealData, ReadsAll102TrialsWithLabels) {
   const auto trials = cal::loadFruitSqueezeDataset(fruit_dir_);
