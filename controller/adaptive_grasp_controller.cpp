@@ -322,7 +322,10 @@ void AdaptiveGraspController::enterState(TimeUs now_us) {
     case GraspState::kLoad:
       stiffness_.setContactWidth(width_m_);
       computeForceTargets();
-      grip_.reset(flags_.grip == MethodFlags::Grip::kTactileLoop ? f_d_ : 0.0);
+      // The loop starts from the force the pads feel now, not from f_d: the first f_d rests on a
+      // stiffness estimate from a millimetre of closure, and starting the command there squeezed
+      // the default ball to 7.6 N (f_d settled at 1.5 N) before the loop could pull it back.
+      grip_.reset(flags_.grip == MethodFlags::Grip::kTactileLoop ? std::max(config_.contact_force_N, diag_.f_measured_N) : 0.0);
       break;
     case GraspState::kLift:
       traj_.moveTo(X_ref, raised(X_ref, task_.lift_height_m + config_.lift_margin_m), now_us, config_.lift_speed_m_s, w, 0.5);
@@ -379,7 +382,10 @@ GripperCommand AdaptiveGraspController::gripperCommand(TimeUs now_us, const Sens
   g.mode = GripperCommand::Mode::kClose;
   switch (flags_.grip) {
     case MethodFlags::Grip::kTactileLoop:
-      g.force_N = grip_.update(f_d_, f_limit_, diag_.f_measured_N, diag_.slip_score, dt_s);
+      // Slip only matters once the object hangs from the pads; while it is squeezed on the table the
+      // shear follows the squeeze, and boosting on it drove the load past f_d.
+      g.force_N = grip_.update(f_d_, f_limit_, diag_.f_measured_N,
+                               (s == GraspState::kLift || s == GraspState::kHoldTransport) ? diag_.slip_score : 0.0, dt_s);
       break;
     case MethodFlags::Grip::kOpenLoopSchedule: {
       const double ramp = std::min(1.0, toSeconds(now_us - sm_.stateEntered_us()) / config_.open_loop_ramp_s);
@@ -498,6 +504,7 @@ ControlCommand AdaptiveGraspController::update(TimeUs now_us, const SensorInbox&
   diag_.payload_N = payload_N_;
   diag_.fusion_ready = have_z_;
   diag_.x_e = last_out_.x_e;
+  diag_.xd_e = last_out_.xd_e;
   diag_.K = gains.K;
   diag_.torque_clamped = last_out_.clamped;
   diag_.object = object_;

@@ -29,6 +29,7 @@ struct ControllerDiagnostics {
   double fusion_energy = 0;              ///< eq. (4) at the current tcp pose
   bool fusion_ready = false;             ///< Phi(s) available (after the fusion latency)
   Vector6d x_e = Vector6d::Zero();       ///< pose error against the reference [rad; m]
+  Vector6d xd_e = Vector6d::Zero();      ///< twist error against the reference [rad/s; m/s]
   Vector6d semantic_wrench = Vector6d::Zero();
   Vector6d F_ext = Vector6d::Zero();     ///< external wrench at the tcp from the tared F/T, world frame [N m; N]
   Vector6d K = Vector6d::Zero();         ///< stiffness in use

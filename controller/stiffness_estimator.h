@@ -11,7 +11,9 @@ namespace twin {
 class StiffnessEstimator {
  public:
   /// k_prior_N_m: expected stiffness; prior_closure_m: how much closure the prior is worth.
-  void reset(double k_prior_N_m, double prior_closure_m = 0.0005, double forgetting = 0.999);
+  /// The prior is worth 2 mm of closure: the first contact samples carry the touch force at almost
+  /// no closure, and with 0.5 mm the estimate (and the f_d built on it) spiked 14x in 15 ms.
+  void reset(double k_prior_N_m, double prior_closure_m = 0.002, double forgetting = 0.999);
   /// The width (m) at which both pads first touched.
   void setContactWidth(double width_m) { w0_ = width_m; has_contact_ = true; }
   bool hasContact() const { return has_contact_; }

@@ -40,6 +40,7 @@ std::string EpisodeSummary::toJson() const {
   if (damage_evaluated) j.add("damaged", damaged).add("damage_rule", damage_rule).add("damage_margin", damage_margin);
   if (!method.empty()) {
     j.add("method", method).add("pose_error_mm", pose_error_mm).add("pose_error_deg", pose_error_deg);
+    j.add("velocity_error_mm_s", velocity_error_mm_s);
     j.add("force_error_N", force_error_N).add("final_state", final_state).add("regrasps", regrasps);
   }
   return j.str() + "\n";

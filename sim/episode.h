@@ -35,6 +35,7 @@ struct EpisodeSummary {
   std::string method;
   double pose_error_mm = 0;       ///< RMS tcp position error against the controller's reference, contact to release
   double pose_error_deg = 0;      ///< RMS tcp orientation error, same window
+  double velocity_error_mm_s = 0; ///< RMS tcp linear velocity error against the reference, same window
   double force_error_N = 0;       ///< mean |pad normal force - f_d| per finger during the hold
   std::string final_state;        ///< the controller's state when the trial ended
   int regrasps = 0;

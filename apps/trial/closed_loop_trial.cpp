@@ -110,7 +110,7 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
   describeTrial(scenario, scene, sum);
   sum.method = options.method;
   trace << "t_s,state,q1,q2,q3,q4,q5,q6,tcp_x,tcp_y,tcp_z,finger_l_m,finger_r_m,pad_force_l_N,pad_force_r_N,"
-           "obj_x,obj_y,obj_z,f_desired_N,f_measured_N,pose_err_mm,"
+           "obj_x,obj_y,obj_z,f_desired_N,f_measured_N,f_command_N,finger_motor_force_N,pose_err_mm,"
            "ref_err_x_mm,ref_err_y_mm,ref_err_z_mm,ref_err_deg,f_ext_x_N,f_ext_y_N,f_ext_z_N,slip_score,transition\n";
 
   DelayLine<ControlCommand> command_line(sensors.timing.controller_latency_us);
@@ -119,7 +119,7 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
   OutcomeMeter outcome(scene.object().centreOfMass().z());
   const TimeUs end_us = fromSeconds(options.max_duration_s);
   const TimeUs trace_period_us = std::max<TimeUs>(world.settings().step_us, fromSeconds(1.0 / scenario.trace_rate_hz));
-  double pose_sq_mm = 0, pose_sq_deg = 0, force_err = 0;
+  double pose_sq_mm = 0, pose_sq_deg = 0, vel_sq = 0, force_err = 0;
   int pose_n = 0, force_n = 0, transitions_logged = 0;
   char line[1024];
   while (world.time() < end_us && !controller->finished()) {
@@ -168,7 +168,7 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
     if (trace_due || in_hold) outcome.add(gt, X_WT, in_hold, trace_due);  // the evaluator's own schedule
     double f_d = 0, f_meas = 0, pose_err = 0;
     Eigen::Vector3d ref_err_mm = Eigen::Vector3d::Zero(), f_ext = Eigen::Vector3d::Zero();
-    double ref_err_deg = 0, slip_score = 0;
+    double ref_err_deg = 0, slip_score = 0, f_cmd = 0;
     if (adaptive) {
       const ControllerDiagnostics& d = adaptive->diagnostics();
       f_d = d.f_desired_N;
@@ -177,10 +177,12 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
       ref_err_mm = d.x_e.tail<3>() * 1e3;
       ref_err_deg = d.x_e.head<3>().norm() * 180.0 / M_PI;
       slip_score = d.slip_score;
+      f_cmd = d.f_command_N;
       f_ext = d.F_ext.tail<3>();
       if (in_contact_window && trace_due) {
         pose_sq_mm += pose_err * pose_err;
         pose_sq_deg += std::pow(d.x_e.head<3>().norm() * 180.0 / M_PI, 2);
+        vel_sq += std::pow(d.xd_e.tail<3>().norm() * 1e3, 2);
         ++pose_n;
       }
       if (in_hold) {
@@ -192,10 +194,10 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
       const Vector6d q = robot.armPositions();
       const Eigen::Vector2d fq = robot.fingerPositions();
       std::snprintf(line, sizeof line,
-                    "%.4f,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%s\n",
+                    "%.4f,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%s\n",
                     toSeconds(world.time()), state.c_str(), q[0], q[1], q[2], q[3], q[4], q[5], X_WT.translation().x(),
                     X_WT.translation().y(), X_WT.translation().z(), fq[0], fq[1], gt.finger[0].force_W.norm(),
-                    gt.finger[1].force_W.norm(), gt.com_W.x(), gt.com_W.y(), gt.com_W.z(), f_d, f_meas, pose_err,
+                    gt.finger[1].force_W.norm(), gt.com_W.x(), gt.com_W.y(), gt.com_W.z(), f_d, f_meas, f_cmd, 0.5 * robot.fingerForces().sum(), pose_err,
                     ref_err_mm.x(), ref_err_mm.y(), ref_err_mm.z(), ref_err_deg, f_ext.x(), f_ext.y(), f_ext.z(), slip_score, transitions.c_str());
       trace << line;
       if (progress && world.time() % fromSeconds(1.0) == 0)
@@ -208,6 +210,7 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
   if (adaptive) sum.regrasps = adaptive->diagnostics().regrasps;
   sum.pose_error_mm = pose_n ? std::sqrt(pose_sq_mm / pose_n) : 0;
   sum.pose_error_deg = pose_n ? std::sqrt(pose_sq_deg / pose_n) : 0;
+  sum.velocity_error_mm_s = pose_n ? std::sqrt(vel_sq / pose_n) : 0;
   sum.force_error_N = force_n ? force_err / force_n : 0;
   sum.sim_time_s = toSeconds(world.time());
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -1,7 +1,9 @@
 // The paper's stack and its baselines in closed loop against the simulator, through the emulated
-// sensors only. What must hold today: every method runs without a simulation failure, perceives
-// the ball from the camera and brings the tcp over it. Grasp success is measured and printed, not
-// asserted: it is what the twin reports, whatever it comes out to be.
+// sensors only. Every method must run to its end without a simulation failure, perceive the ball
+// from the camera and bring the tcp over it; the baselines' outcomes are measured and printed, not
+// asserted. The full method's specs are asserted with bounds from what the twin achieved when this
+// test was written (README, "Controller specs"), so a regression shows: on the default foam ball it
+// lifted 10.7 cm with 0.08 mm slip, 0.91 mm / 0.52 deg RMS tracking error and 1.8 N force error.
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -17,7 +19,7 @@ TEST_P(ClosedLoop, MethodPerceivesTheBallAndReachesItWithoutSimulationFailure) {
   const Scenario s = loadScenario(std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml");
   ClosedLoopOptions o;
   o.method = GetParam();
-  o.max_duration_s = 9.0;
+  o.max_duration_s = 30.0;
   std::ostringstream trace;
   const EpisodeSummary r = runClosedLoopEpisode(s, o, trace);
   EXPECT_FALSE(r.sim_failure) << r.failure_reason;
@@ -41,7 +43,19 @@ TEST_P(ClosedLoop, MethodPerceivesTheBallAndReachesItWithoutSimulationFailure) {
   EXPECT_LT(closest, 0.01) << "the tcp never came within 1 cm of the ball (horizontally)";
   std::cout << GetParam() << ": final state " << r.final_state << ", success " << r.success << ", closest "
             << closest * 1e3 << " mm, pose error " << r.pose_error_mm << " mm / " << r.pose_error_deg
-            << " deg, peak pressure " << r.peak_contact_pressure_kPa << " kPa, wall " << r.wall_time_s << " s\n";
+            << " deg, velocity error " << r.velocity_error_mm_s << " mm/s, force error " << r.force_error_N
+            << " N, max indentation " << r.max_indentation_mm << " mm, peak pressure " << r.peak_contact_pressure_kPa
+            << " kPa, wall " << r.wall_time_s << " s\n";
+  if (std::string(GetParam()) == "full") {
+    EXPECT_TRUE(r.success) << r.failure_reason;
+    EXPECT_EQ(r.final_state, "done");
+    EXPECT_GE(r.lift_height_m, 0.10);
+    EXPECT_LT(r.slip_m, 0.002);
+    EXPECT_LT(r.pose_error_mm, 2.0);
+    EXPECT_LT(r.pose_error_deg, 1.5);
+    EXPECT_LT(r.force_error_N, 3.0);
+    EXPECT_GT(r.force_error_N, 0.0);  // measured against the pads' true force, so never exactly zero
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllMethods, ClosedLoop,
