@@ -25,6 +25,7 @@
 #include "calibration/trial_log_format.h"
 #include "calibration/twin/hertz_check.h"
 #include "calibration/twin/trial_replay.h"
+#include "calibration/twin/twin_catalog_mapping.h"
 #include "calibration/twin/twin_squeeze_setup.h"
 #include "calibration/atomic_file.h"
 #include "core/error.h"
@@ -48,6 +49,7 @@ struct CalibrateArgs {
   std::string fruits;           // replay: "kiwi,mango" (empty: every category)
   int max_trials = 0;           // replay: first N trials per category in trials.csv order (0: all)
   std::string modulus = "twin"; // replay: which E goes into the simulated squeeze
+  bool no_twin_mapping = false; // fit: skip the Bullet reference squeezes (the overlay then cannot be loaded)
   // squeeze-check: one simulated squeeze against Hertz
   double radius_mm = 25.0, youngs_Pa = 2.7e5, density = 0, poisson = 0.3, closure_mm = 3.0, pad_friction = 0.8, rate_mm_s = 10.0;
   int cells = 8;
@@ -145,20 +147,28 @@ std::string defaultOverlayPath(const std::string& model_path) {
   return (p.parent_path() / (p.stem().string() + ".catalog-overlay.yaml")).string();
 }
 
+/// `fit`: the Ceres fits, then the twin mapping of the overlay (one Bullet reference squeeze per
+/// category, calibration/twin/twin_catalog_mapping.h), each timed on its own: the fit's < 5 s
+/// target (`bench`) is about the fits; the mapping is simulation and is reported separately.
 void runFit(const CalibrateArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   LoadedData d = loadData(a);
   cal::CalibrateOptions o;
   o.node_step_N = a.node_step_N;
+  const auto t1 = std::chrono::steady_clock::now();
   cal::CalibrationModel model = cal::fitCalibrationModel(d.trials, d.curves, o);
   model.data_source = d.fruit_dir;
+  const auto t2 = std::chrono::steady_clock::now();
+  std::map<std::string, cal::TwinCatalogValues> twin_values;
+  if (!a.no_twin_mapping) twin_values = cal::mapModelToTwin(model, d.trials, &std::cerr);
+  const auto t3 = std::chrono::steady_clock::now();
   cal::writeCalibrationModel(a.out, model);
   const std::string overlay = a.overlay.empty() ? defaultOverlayPath(a.out) : a.overlay;
-  cal::writeCatalogOverlay(overlay, model);
+  cal::writeCatalogOverlay(overlay, model, twin_values);
   std::cout << "fitted " << d.trials.size() << " trials in " << model.categories.size() << " categories";
   if (model.silicone) std::cout << " and " << model.silicone->materials.size() << " silicone curves";
-  std::printf(" in %.2f s\nmodel: %s\ncatalog overlay: %s\n", seconds(t0, std::chrono::steady_clock::now()),
-              a.out.c_str(), overlay.c_str());
+  std::printf(" in %.2f s (load %.2f s), twin mapping (%zu reference squeezes) %.2f s\nmodel: %s\ncatalog overlay: %s\n",
+              seconds(t1, t2), seconds(t0, t1), twin_values.size(), seconds(t2, t3), a.out.c_str(), overlay.c_str());
 }
 
 void runPredict(const CalibrateArgs& a) {
@@ -303,10 +313,15 @@ void addCalibrateCommand(CLI::App& app) {
   const std::string data_help = "Data folder holding fruit-squeeze/ and silicone-tensile/ (default: $TWIN_DATA_DIR, else " +
                                 cal::compiledDefaultDataDir() + ")";
 
-  CLI::App* fit = cal_cmd->add_subcommand("fit", "Fit a calibration model from all trials and write it (plus a catalog overlay)");
+  CLI::App* fit = cal_cmd->add_subcommand(
+      "fit", "Fit a calibration model from all trials and write it, plus a catalog overlay with the values mapped "
+             "through the twin's own contact law (one Bullet squeeze per category)");
   fit->add_option("--data", args->data_dir, data_help);
   fit->add_option("--out", args->out, "Model file to write (YAML)")->required();
   fit->add_option("--overlay", args->overlay, "Catalog overlay to write (default: <out stem>.catalog-overlay.yaml)");
+  fit->add_flag("--no-twin-mapping", args->no_twin_mapping,
+                "Skip the twin mapping (one Bullet squeeze per category): the overlay's twin values are then null "
+                "and the twin refuses to load it");
   fit->add_option("--trials", args->extra_trials, "Extra labelled trials (twin-trial-v1 or rig-export-v1 files)");
   fit->add_option("--node-step", args->node_step_N, "Spacing of the until-force nodes, N")->check(CLI::PositiveNumber);
   fit->callback([args] { guarded([&] { runFit(*args); }); });

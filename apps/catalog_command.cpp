@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/json_writer.h"
+#include "sim/catalog_overlay_loader.h"
 #include "sim/object_catalog.h"
 #include "sim/tet_mesh.h"
 
@@ -17,6 +18,7 @@ namespace {
 
 struct CatalogArgs {
   std::string path;
+  std::string overlay;  // a twin-catalog-overlay-v1 file to apply (sim/catalog_overlay_loader.h)
   bool json = false;
 };
 
@@ -106,7 +108,7 @@ void printJson(const twin::ObjectCatalog& catalog) {
   std::cout << "]\n";
 }
 
-void printTable(const twin::ObjectCatalog& catalog) {
+void printTable(const twin::ObjectCatalog& catalog, const std::vector<std::string>& overlaid, const std::string& overlay) {
   std::printf("%-24s %-19s %-10s %-12s %-16s %5s %10s %8s  %s\n", "name", "material", "tolerance", "region",
               "geometry", "nodes", "E_Pa", "mass_g", "damage_rule");
   for (const auto& s : catalog.categories) {
@@ -118,6 +120,17 @@ void printTable(const twin::ObjectCatalog& catalog) {
                 str(toString(s.damage_rule)).c_str());
   }
   std::printf("%zu categories from %s\n", catalog.categories.size(), catalog.source_file.c_str());
+  if (overlay.empty()) return;
+  // Which values the overlay replaced, so that the table says what it shows.
+  std::printf("overlay %s applied to %zu categories:\n", overlay.c_str(), overlaid.size());
+  for (const std::string& name : overlaid) {
+    const twin::CategorySpec& s = catalog.find(name);
+    std::printf("  %-22s E %.4g Pa [%.4g, %.4g]", name.c_str(), s.nominal.youngs_modulus_Pa,
+                s.variation.youngs_modulus_Pa.range.min, s.variation.youngs_modulus_Pa.range.max);
+    for (twin::DamageCriterion c : twin::allDamageCriteria())
+      if (s.damage_thresholds[c]) std::printf(", %s %.4g", str(toString(c)).c_str(), *s.damage_thresholds[c]);
+    std::printf("\n");
+  }
 }
 
 }  // namespace
@@ -127,14 +140,18 @@ void addCatalogCommand(CLI::App& app) {
   args->path = twin::defaultCatalogPath();
   CLI::App* cmd = app.add_subcommand("catalog", "List the object categories (material, tolerance, region, geometry, E, mass)");
   cmd->add_option("--catalog", args->path, "Object catalog YAML (default: the repository's assets/objects/catalog.yaml)");
+  cmd->add_option("--overlay", args->overlay,
+                  "Apply a catalog overlay (twin-catalog-overlay-v1, from `twin calibrate fit`) before listing");
   cmd->add_flag("--json", args->json, "Print a JSON array instead of a table");
   cmd->callback([args] {
     try {
-      const twin::ObjectCatalog catalog = twin::loadObjectCatalog(args->path);
+      twin::ObjectCatalog catalog = twin::loadObjectCatalog(args->path);
+      std::vector<std::string> overlaid;
+      if (!args->overlay.empty()) overlaid = twin::applyCatalogOverlay(catalog, args->overlay);
       if (args->json) {
         printJson(catalog);
       } else {
-        printTable(catalog);
+        printTable(catalog, overlaid, args->overlay);
       }
     } catch (const twin::InputError& e) {
       // Same convention as `twin calibrate`: input errors exit with code 2 and say where.

@@ -4,6 +4,7 @@
 
 #include "core/config.h"
 #include "core/error.h"
+#include "sim/catalog_overlay_loader.h"
 #include "sim/object_catalog.h"
 #include "sim/urdf_loader.h"
 
@@ -24,14 +25,34 @@ SoftMaterial parseMaterial(const ConfigNode& n, SoftMaterial m) {
 
 ObjectSpec parseObject(const ConfigNode& n) {
   ObjectSpec o;
-  n.allowOnly({"category", "vary", "name", "shape", "size_m", "cell_size_m", "position_xy_m", "yaw_deg", "material"});
+  n.allowOnly({"category", "catalog_overlay", "damage_like", "vary", "name", "shape", "size_m", "cell_size_m",
+               "position_xy_m", "yaw_deg", "material"});
   o.category = n.text("category", "");
   o.vary = n.boolean("vary", false);
+  if (n.has("catalog_overlay")) {
+    if (o.category.empty()) n.fail("catalog_overlay", "applies to a catalog object: set object.category as well");
+    std::filesystem::path p = n.text("catalog_overlay");
+    if (p.is_relative()) p = std::filesystem::path(n.file()).parent_path() / p;
+    if (!std::filesystem::exists(p)) n.fail("catalog_overlay", "file not found: " + p.string());
+    o.catalog_overlay = p.string();
+  }
   if (!o.category.empty()) {
+    // The overlay is read (and so validated) here too: its errors, which name the overlay file and
+    // its field, come before anything is simulated.
+    const ObjectCatalog catalog = loadObjectCatalogFor(o);
     try {
-      (void)loadObjectCatalog(defaultCatalogPath()).find(o.category);
+      (void)catalog.find(o.category);
     } catch (const InputError& e) {
       n.fail("category", std::string("not in the object catalog (") + e.what() + ")");
+    }
+  }
+  o.damage_like = n.text("damage_like", "");
+  if (!o.damage_like.empty()) {
+    if (!o.category.empty()) n.fail("damage_like", "is for objects described here; a catalog object has its own damage rule");
+    try {
+      (void)loadObjectCatalogFor(o).find(o.damage_like);
+    } catch (const InputError& e) {
+      n.fail("damage_like", std::string("not in the object catalog (") + e.what() + ")");
     }
   }
   o.name = n.text("name", o.category.empty() ? o.name : o.category);
@@ -87,6 +108,10 @@ void parsePhysics(const ConfigNode& n, Scenario& s) {
 }
 
 }  // namespace
+
+ObjectCatalog loadObjectCatalogFor(const ObjectSpec& object) {
+  return loadObjectCatalogWithOverlay(defaultCatalogPath(), object.catalog_overlay);
+}
 
 double Scenario::durationSeconds() const {
   const auto& g = grasp;

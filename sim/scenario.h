@@ -17,7 +17,15 @@ struct ObjectSpec {
   /// A catalog category (assets/objects/catalog.yaml): when set, geometry, material and damage rule
   /// come from the catalog and shape/size/material below are ignored.
   std::string category;
+  /// A catalog overlay (twin-catalog-overlay-v1, written by `twin calibrate fit`) applied to the catalog
+  /// before `category` is looked up: the calibrated E and damage threshold replace the catalog's
+  /// (sim/catalog_overlay_loader.h). Absolute; the scenario key `object.catalog_overlay` is resolved
+  /// against the scenario file's folder. Empty: the catalog as it is.
+  std::string catalog_overlay;
   bool vary = false;                                  ///< draw this trial's object from the category's ranges by the seed
+  /// An object described here (no `category`) is judged for damage by this catalog category's
+  /// declared rule and nominal thresholds; empty: no damage evaluation.
+  std::string damage_like;
   std::string name = "foam_ball";
   std::string shape = "sphere";                       ///< sphere | ellipsoid | box
   Eigen::Vector3d size_m{0.065, 0.065, 0.065};        ///< full extents along object x, y, z
@@ -60,6 +68,11 @@ struct Scenario {
   /// Episode length implied by the plan (s).
   double durationSeconds() const;
 };
+
+struct ObjectCatalog;  // sim/object_catalog.h
+/// The catalog `object.category` is resolved against: assets/objects/catalog.yaml with
+/// object.catalog_overlay applied when set. Defined in sim/scenario.cpp.
+ObjectCatalog loadObjectCatalogFor(const ObjectSpec& object);
 
 /// Loads and validates a scenario file; errors name the file, the field and what was expected.
 Scenario loadScenario(const std::string& path);

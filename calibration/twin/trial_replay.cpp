@@ -16,10 +16,6 @@ namespace {
 /// Closure the squeezes need beyond the largest (compression + preload) a trial asks for; the
 /// replayed trial's rms never uses the law's d^1.5 continuation.
 constexpr double kClosureMargin_mm = 0.2;
-/// Largest closure simulated, as a share of the diameter (0.2: 20 % of R per contact, twice the
-/// strain up to which Hertz holds). A few real trials crush far beyond it (a banana closed 14 mm on
-/// its 34 mm); they are reported, not replayed.
-constexpr double kMaxClosureOfDiameter = 0.2;
 
 struct Prepared {
   const SqueezeTrial* trial = nullptr;
@@ -47,7 +43,7 @@ CategoryReplay replayCategory(const std::string& category, const std::vector<con
   std::vector<Prepared> prepared;
   std::vector<double> hertz_E;
   double need_mm = 0;
-  const double cap_mm = kMaxClosureOfDiameter * 2.0 * geometry.object_radius_mm;
+  const double cap_mm = maxCalibrationClosure_mm(geometry);
   for (const SqueezeTrial* t : trials) {
     Prepared p;
     p.trial = t;
@@ -62,9 +58,9 @@ CategoryReplay replayCategory(const std::string& category, const std::vector<con
   }
   if (hertz_E.empty()) return out;
   // The reference squeeze closes past every (replayable) trial's compression plus its Hertz
-  // preload, and further (x 1.3, up to the cap) because the twin law's d_pre can come out larger.
+  // preload, and further (referenceClosure_mm) because the twin law's d_pre can come out larger.
   out.reference_E_Pa = summarize(hertz_E).median;
-  out.reference_closure_mm = std::min(cap_mm, 1.3 * need_mm + kClosureMargin_mm);
+  out.reference_closure_mm = referenceClosure_mm(need_mm, geometry);
   const SphereSqueezeResult ref =
       runSphereSqueeze(twinCalibrationSqueeze(geometry, out.reference_E_Pa, out.reference_closure_mm));
   const TwinContactLaw law = contactLawFromSqueeze(ref, out.reference_E_Pa);

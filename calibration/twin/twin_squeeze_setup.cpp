@@ -1,5 +1,7 @@
 #include "calibration/twin/twin_squeeze_setup.h"
 
+#include <algorithm>
+
 namespace twin::calibration {
 
 SphereSqueezeSpec twinCalibrationSqueeze(const SqueezeGeometry& g, double E, double max_closure_mm) {
@@ -22,6 +24,12 @@ SphereSqueezeSpec twinCalibrationSqueeze(const SqueezeGeometry& g, double E, dou
   s.sample_rate_Hz = 400.0;
   s.post_rupture_s = 0.02;
   return s;
+}
+
+double maxCalibrationClosure_mm(const SqueezeGeometry& g) { return kMaxClosureOfDiameter * 2.0 * g.object_radius_mm; }
+
+double referenceClosure_mm(double need_mm, const SqueezeGeometry& g) {
+  return std::min(maxCalibrationClosure_mm(g), 1.3 * need_mm + 0.2);
 }
 
 }  // namespace twin::calibration

@@ -22,4 +22,14 @@ namespace twin::calibration {
 SphereSqueezeSpec twinCalibrationSqueeze(const SqueezeGeometry& geometry, double youngs_modulus_Pa,
                                          double max_closure_mm);
 
+/// Largest closure a calibration squeeze simulates, as a share of the diameter (0.2: 20 % of R per
+/// contact, twice the strain up to which Hertz holds). A few real trials crush far beyond it (a
+/// banana closed 14 mm on its 34 mm); they are reported, not replayed or mapped.
+constexpr double kMaxClosureOfDiameter = 0.2;
+double maxCalibrationClosure_mm(const SqueezeGeometry& geometry);
+/// Closure of a reference squeeze (twin_contact_law.h) that must cover trials needing up to need_mm
+/// (largest compression + Hertz preload of the trials within the cap): x 1.3, because the twin
+/// law's d_pre can come out larger than Hertz's, + 0.2 mm, capped at maxCalibrationClosure_mm.
+double referenceClosure_mm(double need_mm, const SqueezeGeometry& geometry);
+
 }  // namespace twin::calibration

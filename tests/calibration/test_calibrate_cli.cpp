@@ -41,6 +41,11 @@ TEST_F(RealData, FitThenPredictPrintsTheCsvAndIgnoresSamplesAfterF) {
   ASSERT_EQ(r.exit_code, 0) << r.out;
   ASSERT_TRUE(fs::exists(model));
   ASSERT_TRUE(fs::exists(tmp_ / "model.catalog-overlay.yaml"));
+  // The overlay loads into the catalog as the user would look at it (values: test_catalog_overlay_roundtrip).
+  RunResult cat = run("catalog --overlay " + (tmp_ / "model.catalog-overlay.yaml").string());
+  ASSERT_EQ(cat.exit_code, 0) << cat.out;
+  EXPECT_NE(cat.out.find("applied to 3 categories"), std::string::npos) << cat.out;
+  EXPECT_NE(cat.out.find("  kiwi "), std::string::npos) << cat.out;
 
   // A real kiwi trial, and a copy whose rows after the force first exceeds F are rewritten.
   const auto index = cal::readFruitTrialIndex(fruit_dir_ + "/trials.csv");
@@ -87,7 +92,13 @@ TEST_F(RealData, FitThenPredictPrintsTheCsvAndIgnoresSamplesAfterF) {
 
 TEST_F(RealData, UserErrorsExitWithCode2AndNameTheFile) {
   const std::string model = (tmp_ / "model.yaml").string();
-  ASSERT_EQ(run("calibrate fit --data " + data_root() + " --out " + model).exit_code, 0);
+  // The model is all this test needs; skipping the twin mapping saves its three Bullet squeezes.
+  ASSERT_EQ(run("calibrate fit --no-twin-mapping --data " + data_root() + " --out " + model).exit_code, 0);
+  // Such an overlay is refused by the twin, naming the field and why it is null.
+  RunResult cat = run("catalog --overlay " + (tmp_ / "model.catalog-overlay.yaml").string());
+  EXPECT_EQ(cat.exit_code, 2) << cat.out;
+  EXPECT_NE(cat.out.find("youngs_modulus_Pa.value"), std::string::npos) << cat.out;
+  EXPECT_NE(cat.out.find("--no-twin-mapping"), std::string::npos) << cat.out;
   const std::string bad = (tmp_ / "bad.csv").string();
   std::ofstream(bad) << "t_s,force_N,goal_force_N\n0,1,1\n";
   RunResult r = run("calibrate predict --model " + model + " --category kiwi --until-force 1.0 " + bad);

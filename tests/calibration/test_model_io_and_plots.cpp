@@ -60,13 +60,32 @@ TEST(ModelIo, ErrorsNameFileFieldAndLine) {
 TEST(CatalogOverlay, CarriesValuesAndSources) {
   const synthetic::Population pop = synthetic::makePopulation(10, 13, "overlay");
   const cal::CalibrationModel model = cal::fitCalibrationModel(pop.trials, {}, cal::CalibrateOptions{});
-  const YAML::Node n = YAML::Load(cal::formatCatalogOverlay(model));
+  // Twin-mapped values as calibration/twin/twin_catalog_mapping.h would give them (made up here: the
+  // writer must put them, not the Hertz ones, where the twin loads from).
+  cal::TwinCatalogValues tv;
+  tv.youngs_modulus_Pa = cal::summarize({1.1e5, 1.2e5, 1.3e5});
+  tv.bruise_pressure_kPa = cal::summarize({30, 31, 32});
+  tv.reference_E_Pa = 3.5e5;
+  tv.setup = "test set-up";
+  const YAML::Node n = YAML::Load(cal::formatCatalogOverlay(model, {{"synthetic", tv}}));
   EXPECT_EQ(n["format"].as<std::string>(), "twin-catalog-overlay-v1");
   const YAML::Node o = n["objects"]["synthetic"];
-  EXPECT_GT(o["youngs_modulus_Pa"]["value"].as<double>(), 1e5);
+  EXPECT_DOUBLE_EQ(o["youngs_modulus_Pa"]["value"].as<double>(), 1.2e5);
+  EXPECT_EQ(o["youngs_modulus_Pa"]["basis"].as<std::string>(), "twin_contact_law");
+  EXPECT_EQ(o["youngs_modulus_Pa"]["twin_reference"]["setup"].as<std::string>(), "test set-up");
+  EXPECT_DOUBLE_EQ(o["damage"]["contact_pressure_kPa"]["value"].as<double>(), 31.0);
+  EXPECT_NEAR(o["youngs_modulus_hertz_Pa"]["value"].as<double>(), model.categories.at("synthetic").youngs_modulus_Pa.median,
+              1e-6 * model.categories.at("synthetic").youngs_modulus_Pa.median);
+  EXPECT_GT(o["youngs_modulus_hertz_Pa"]["value"].as<double>(), 1e5);
+  EXPECT_GT(o["damage"]["hertz_peak_pressure_at_rupture_Pa"]["median"].as<double>(), 0.0);
   EXPECT_FALSE(o["youngs_modulus_Pa"]["source"].as<std::string>().empty());
   EXPECT_TRUE(o["damping"]["reason"].IsDefined());
   EXPECT_GT(o["damage"]["logistic_force_N"]["f50"].as<double>(), 2.0);
+  // Without a twin mapping the twin's fields are null with the reason, never the Hertz values.
+  const YAML::Node bare = YAML::Load(cal::formatCatalogOverlay(model, {}))["objects"]["synthetic"];
+  EXPECT_TRUE(bare["youngs_modulus_Pa"]["value"].IsNull());
+  EXPECT_TRUE(bare["youngs_modulus_Pa"]["reason"].IsDefined());
+  EXPECT_TRUE(bare["damage"]["contact_pressure_kPa"]["value"].IsNull());
 }
 
 TEST(PngPlot, NiceTicksAndGlyphs) {

@@ -1,0 +1,148 @@
+#include "sim/catalog_overlay_loader.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "core/config.h"
+#include "core/error.h"
+
+namespace twin {
+namespace {
+
+constexpr const char* kFormat = "twin-catalog-overlay-v1";
+constexpr const char* kBasis = "twin_contact_law";
+// The catalog's own bounds (sim/object_catalog.cpp): an overlay may not set what the catalog rejects.
+constexpr double kMaxModulus_Pa = 1e10, kMinModulus_Pa = 100;
+constexpr double kMaxPressure_kPa = 1e4, kMaxOtherThreshold = 50;
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+/// A number in (lo, hi] (lo = 0: "positive"). A null that the writer explained (a `reason` beside it)
+/// is reported with that reason: the value was not computed, not mistyped.
+double positiveNumber(const ConfigNode& n, const YAML::Node& raw, const std::string& key, double lo, double hi) {
+  if (raw[key].IsDefined() && raw[key].IsNull()) {
+    std::string why = "expected a positive number, found null";
+    if (raw["reason"].IsDefined() && raw["reason"].IsScalar()) why += " (" + raw["reason"].Scalar() + ")";
+    n.fail(key, why);
+  }
+  const double v = n.number(key);  // a string or a list: "expected a finite number, found ..."
+  if (!(v > 0)) n.fail(key, "expected a positive number, found " + num(v));
+  if (v < lo || v > hi) n.fail(key, "expected a number in [" + num(lo) + ", " + num(hi) + "], found " + num(v));
+  return v;
+}
+
+void applyModulus(const ConfigNode& obj, const YAML::Node& raw, CategorySpec& spec) {
+  const ConfigNode e = obj.map("youngs_modulus_Pa");
+  const YAML::Node re = raw["youngs_modulus_Pa"];
+  e.allowOnly({"value", "p10", "p90", "trials", "basis", "method", "twin_over_hertz_median", "trials_not_mapped",
+               "twin_reference", "source", "reason"});
+  const double value = positiveNumber(e, re, "value", kMinModulus_Pa, kMaxModulus_Pa);
+  // Checked after the value, so that a null value reports the writer's reason first.
+  if (e.text("basis", "") != kBasis)
+    e.fail("basis", std::string("expected '") + kBasis + "' (E mapped through the twin's own contact law), found '" +
+                        e.text("basis", "") + "'; an overlay without it predates the twin mapping: re-run `twin calibrate fit`");
+  VariedValue& v = spec.variation.youngs_modulus_Pa;
+  if (e.has("p10") || e.has("p90")) {
+    const double p10 = positiveNumber(e, re, "p10", kMinModulus_Pa, kMaxModulus_Pa);
+    const double p90 = positiveNumber(e, re, "p90", kMinModulus_Pa, kMaxModulus_Pa);
+    if (!(p10 <= value && value <= p90)) e.fail("value", "expected p10 <= value <= p90, found " + num(p10) + ", " + num(value) + ", " + num(p90));
+    v.range = {p10, p90};
+  } else {
+    // Keep the catalog's relative spread around the new nominal.
+    const double s = value / v.nominal;
+    v.range = {v.range.min * s, v.range.max * s};
+  }
+  v.nominal = value;
+  spec.nominal.youngs_modulus_Pa = value;
+}
+
+void applyDamage(const ConfigNode& d, const YAML::Node& raw, CategorySpec& spec, const std::string& catalog_file) {
+  const std::string rule(toString(spec.damage_rule));
+  for (const auto& kv : raw) {
+    const std::string key = kv.first.as<std::string>();
+    if (key == "rule") {
+      if (d.text("rule") != rule)
+        d.fail("rule", "the category uses rule '" + rule + "' in " + catalog_file + ", found '" + d.text("rule") + "'");
+      continue;
+    }
+    // Reference data the twin does not apply (the Hertz and force views of the same labels).
+    if (key == "hertz_peak_pressure_at_rupture_Pa" || key == "rupture_force_N" || key == "logistic_force_N" ||
+        key == "logistic_hertz_peak_pressure_Pa" || key == "note" || key == "source")
+      continue;
+    const auto c = parseDamageCriterion(key);
+    if (!c) {
+      std::string list = "rule, hertz_peak_pressure_at_rupture_Pa, rupture_force_N, logistic_force_N, "
+                         "logistic_hertz_peak_pressure_Pa, note, source";
+      for (DamageCriterion x : allDamageCriteria())
+        if (ruleAllows(spec.damage_rule, x)) list += ", " + std::string(toString(x));
+      d.fail(key, "unknown key; allowed keys here are {" + list + "}");
+    }
+    if (!ruleAllows(spec.damage_rule, *c)) d.fail(key, "is not a criterion of the category's rule '" + rule + "'");
+    const double hi = *c == DamageCriterion::contact_pressure_kPa ? kMaxPressure_kPa : kMaxOtherThreshold;
+    if (kv.second.IsMap()) {
+      const ConfigNode t = d.map(key);
+      t.allowOnly({"value", "p10", "p90", "trials", "method", "reason"});
+      spec.damage_thresholds[*c] = positiveNumber(t, kv.second, "value", 0, hi);
+    } else {
+      spec.damage_thresholds[*c] = positiveNumber(d, raw, key, 0, hi);
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> applyCatalogOverlayText(ObjectCatalog& catalog, const std::string& yaml_text,
+                                                 const std::string& origin) {
+  YAML::Node raw;
+  try {
+    raw = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(origin, "", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  if (!raw.IsMap()) throw InputError(origin, "", "expected a map with format and objects (a twin-catalog-overlay-v1 file)");
+  const ConfigNode root(raw, origin, "");
+  root.allowOnly({"format", "objects", "materials"});
+  if (root.text("format") != kFormat)
+    root.fail("format", std::string("expected '") + kFormat + "', found '" + root.text("format") + "'");
+  const ConfigNode objects = root.map("objects");
+  const YAML::Node raw_objects = raw["objects"];
+  if (raw_objects.size() == 0) root.fail("objects", "expected at least one category");
+  // Work on a copy: an error half-way must leave the caller's catalog as it was.
+  ObjectCatalog out = catalog;
+  std::vector<std::string> changed;
+  for (const auto& kv : raw_objects) {
+    const std::string name = kv.first.as<std::string>();
+    CategorySpec* spec = nullptr;
+    for (CategorySpec& c : out.categories)
+      if (c.name == name) spec = &c;
+    if (spec == nullptr) objects.fail(name, "no category named '" + name + "' in the object catalog " + catalog.source_file);
+    const ConfigNode obj = objects.map(name);
+    obj.allowOnly({"youngs_modulus_Pa", "youngs_modulus_hertz_Pa", "poisson_ratio", "damping", "damage"});
+    applyModulus(obj, kv.second, *spec);
+    if (const auto d = obj.optionalMap("damage")) applyDamage(*d, kv.second["damage"], *spec, catalog.source_file);
+    spec->sources += " | overlay " + origin + ": E (" + kBasis + ") and damage threshold";
+    changed.push_back(name);
+  }
+  catalog = std::move(out);
+  return changed;
+}
+
+std::vector<std::string> applyCatalogOverlay(ObjectCatalog& catalog, const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "cannot open the catalog overlay");
+  std::stringstream text;
+  text << in.rdbuf();
+  return applyCatalogOverlayText(catalog, text.str(), path);
+}
+
+ObjectCatalog loadObjectCatalogWithOverlay(const std::string& catalog_path, const std::string& overlay_path) {
+  ObjectCatalog catalog = loadObjectCatalog(catalog_path);
+  if (!overlay_path.empty()) applyCatalogOverlay(catalog, overlay_path);
+  return catalog;
+}
+
+}  // namespace twin
