@@ -4,6 +4,8 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "core/error.h"
 #include "core/rng.h"
@@ -14,6 +16,35 @@
 #include "sim/urdf_loader.h"
 
 namespace twin {
+namespace {
+
+// Grasp heights. The pad is the GelSight Mini gel, 25.25 mm tall and centred on the tcp.
+constexpr double kPadHalfHeight_m = 0.0126;
+constexpr double kLowestTcp_m = 0.014;       // pads' lower edge 1.4 mm above the table
+constexpr double kBelowTop_m = 0.015;        // body_center, side_wall: tcp at least this far below the top
+constexpr double kRimClearance_m = 0.003;    // top_cap: pads' upper edge this far below the top
+constexpr double kPalmClearance_m = 0.005;   // the palm stays this far above the object's top
+
+// Height of the gripper body's underside (the palm) above the tcp, along the approach axis (tool
+// z points down), from the collision boxes of the tcp's parent link in the URDF. The fingers
+// reach down past it by this much, so the pads cannot go lower below an object's top.
+double palmAboveTcp(const RobotDescription& d) {
+  const JointDescription* j = d.parentJoint("tcp");
+  TWIN_DEMAND(j != nullptr, "the robot has no tcp link");
+  const Eigen::Isometry3d X_TP = j->X_PJ.inverse();
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const GeometryDescription& g : d.link(j->parent_link).collisions) {
+    if (g.type != GeometryDescription::Type::kBox) continue;
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d corner(c & 1 ? 0.5 : -0.5, c & 2 ? 0.5 : -0.5, c & 4 ? 0.5 : -0.5);
+      lowest = std::min(lowest, -(X_TP * g.X_LG * corner.cwiseProduct(g.box_size_m)).z());
+    }
+  }
+  TWIN_DEMAND(std::isfinite(lowest), "the tcp's parent link '" + j->parent_link + "' has no collision box");
+  return lowest;
+}
+
+}  // namespace
 
 TetMesh buildObjectMesh(const ObjectSpec& spec) {
   if (spec.shape == "sphere") return makeSphere(spec.size_m.x() / 2, spec.cell_size_m);
@@ -30,9 +61,15 @@ ResolvedObject resolveObject(const Scenario& scenario) {
   if (o.category.empty()) {
     r.mesh_O = buildObjectMesh(o);
     r.material = o.material;
+    if (!o.damage_like.empty()) {
+      const CategorySpec& like = loadObjectCatalogFor(o).find(o.damage_like);
+      r.has_damage_rule = true;
+      r.damage_rule = like.damage_rule;
+      r.damage_thresholds = nominalObjectInstance(like).damage_thresholds;
+    }
     return r;
   }
-  const ObjectCatalog catalog = loadObjectCatalog(defaultCatalogPath());
+  const ObjectCatalog catalog = loadObjectCatalogFor(o);  // the catalog with object.catalog_overlay applied
   const CategorySpec& spec = catalog.find(o.category);
   Rng rng = Rng(scenario.seed).substream("object");
   const ObjectInstance inst = o.vary ? drawObjectInstance(spec, rng) : nominalObjectInstance(spec);
@@ -40,6 +77,7 @@ ResolvedObject resolveObject(const Scenario& scenario) {
   r.material = inst.material;
   r.position_xy_m += inst.offset_xy_m;
   r.yaw_rad += inst.yaw_rad;
+  r.region = spec.region;
   r.has_damage_rule = true;
   r.damage_rule = spec.damage_rule;
   r.damage_thresholds = inst.damage_thresholds;
@@ -77,9 +115,12 @@ GraspScene::GraspScene(const Scenario& scenario)
   if (extent.x() < extent.y())
     X_WG_.linear() = X_WO_start_.linear() * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const double top_z = X_WO_start_.translation().z() + hi.z();
-  // ... and high enough that the pads (25 mm tall, centred on the tcp) stay off the table.
-  constexpr double kLowestTcp_m = 0.014;
-  X_WG_.translation().z() = std::max(kLowestTcp_m, std::min(X_WO_start_.translation().z(), top_z - 0.015));
+  double z = resolved_.region == Region::top_cap ? top_z - kPadHalfHeight_m - kRimClearance_m
+                                                 : std::min(X_WO_start_.translation().z(), top_z - kBelowTop_m);
+  // Measured: at mid-height of the 95 mm PET cup the palm came down on the rim and crushed it
+  // before the pads closed.
+  z = std::max(z, top_z + kPalmClearance_m - palmAboveTcp(description_));
+  X_WG_.translation().z() = std::max(kLowestTcp_m, z);
 }
 
 }  // namespace twin

@@ -21,11 +21,17 @@ TetMesh buildObjectMesh(const ObjectSpec& spec);
 
 /// The trial's actual object: from the scenario's shape and material, or from a catalog category
 /// (nominal, or drawn from the category's ranges by the seed).
+// Opaque (defined in sim/object_catalog.h): this header is included next to controller/ headers in
+// apps/trial, and the controller has its own semantic labels of the same names in namespace twin.
+enum class Region;
+
 struct ResolvedObject {
   TetMesh mesh_O;
   SoftMaterial material;
   Eigen::Vector2d position_xy_m = Eigen::Vector2d::Zero();
   double yaw_rad = 0;
+  /// Where the fingers should hold it (the catalog's operation region; body_center otherwise).
+  Region region{};  // Region::body_center
   bool has_damage_rule = false;
   DamageRule damage_rule = DamageRule::bruise_pressure;
   DamageThresholds damage_thresholds;
@@ -58,9 +64,12 @@ class GraspScene {
   const btCollisionObject* pad(int finger) const { return pads_[finger]; }
   /// Where the object's centre (of its bounding box) starts, in W.
   const Eigen::Isometry3d& objectStartPose() const { return X_WO_start_; }
-  /// Where a top-down grasp should put the tcp: over the centre, no lower than 15 mm below the
-  /// object's top nor lower than 14 mm above the table (the pads are 25 mm tall), its y axis (the
-  /// fingers' closing direction) across the smaller horizontal extent.
+  /// Where a top-down grasp should put the tcp: over the centre, its y axis (the fingers' closing
+  /// direction) across the smaller horizontal extent, at a height from the object's region: for
+  /// top_cap the pads' upper edge just below the object's top (a cup's rim, a bottle's shoulder),
+  /// otherwise mid-height but no higher than 15 mm below the top. Never so low that the gripper
+  /// body (the palm, 40 mm above the tcp in the URDF) meets the object's top, nor that the pads
+  /// (25 mm tall, centred on the tcp) meet the table.
   const Eigen::Isometry3d& graspPose() const { return X_WG_; }
   const ResolvedObject& resolvedObject() const { return resolved_; }
 

@@ -23,7 +23,7 @@ Eigen::Matrix3d edgeMatrix(const Eigen::Vector3d& a, const Eigen::Vector3d& b, c
 
 GroundTruthObserver::GroundTruthObserver(const SoftBody& object, const btCollisionObject* pad_left,
                                          const btCollisionObject* pad_right, const btCollisionObject* table)
-    : object_(object), pads_{pad_left, pad_right}, table_(table) {
+    : object_(object), pads_{pad_left, pad_right}, table_(table), enclosed_(object.restMesh()) {
   const TetMesh& m = object.restMesh();
   tributary_area_m2_ = surfaceTributaryAreas(m);
   for (const auto& t : m.tets) {
@@ -32,6 +32,7 @@ GroundTruthObserver::GroundTruthObserver(const SoftBody& object, const btCollisi
     Dm_inv_.push_back(Dm.inverse());
     rest_volume_m3_ += Dm.determinant() / 6.0;
   }
+  rest_volume_m3_ += enclosed_.cavityVolume([&m](int i) { return m.nodes[static_cast<std::size_t>(i)]; });
   const SoftMaterial& mat = object.material();
   shear_modulus_Pa_ = mat.youngs_modulus_Pa / (2 * (1 + mat.poisson_ratio));
   lame_lambda_Pa_ = mat.youngs_modulus_Pa * mat.poisson_ratio / ((1 + mat.poisson_ratio) * (1 - 2 * mat.poisson_ratio));
@@ -113,6 +114,7 @@ GroundTruthSample GroundTruthObserver::sample(double t_s, const std::vector<Node
                                          (sp[2] - sp[0]) * (sp[2] - sp[0])));
       s.max_von_mises_kPa = std::max(s.max_von_mises_kPa, vm * 1e-3);
     }
+    if (enclosed_.hollow()) volume += enclosed_.cavityVolume([this](int i) { return object_.nodePosition(i); });
     s.volume_ratio = volume / rest_volume_m3_;
   }
   return s;

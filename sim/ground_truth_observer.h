@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/enclosed_volume.h"
 #include "sim/node_contacts.h"
 
 class btCollisionObject;
@@ -37,7 +38,9 @@ struct GroundTruthSample {
   /// Largest von Mises stress over tets (kPa), from the Green strain through the small-strain
   /// linear-elastic law sigma = 2 G E + lambda tr(E) I: a summary, not the Neo-Hookean stress.
   double max_von_mises_kPa = 0;
-  double volume_ratio = 1;             ///< current volume / rest volume
+  /// Current / rest volume enclosed by the outer surface: material plus cavity, an open cavity
+  /// capped at its rim (sim/enclosed_volume.h); for a solid body, its material volume ratio.
+  double volume_ratio = 1;
 };
 
 class GroundTruthObserver {
@@ -57,7 +60,8 @@ class GroundTruthObserver {
   const btCollisionObject* table_;
   std::vector<double> tributary_area_m2_;  // per node, a third of each adjacent rest surface triangle
   std::vector<Eigen::Matrix3d> Dm_inv_;    // per tet, inverse rest edge matrix
-  double rest_volume_m3_ = 0;
+  EnclosedVolume enclosed_;
+  double rest_volume_m3_ = 0;              // enclosed by the outer surface at rest
   double energy_limit_J_ = 0;
   double shear_modulus_Pa_ = 0, lame_lambda_Pa_ = 0;
   Eigen::Vector3d rest_centroid_O_ = Eigen::Vector3d::Zero();

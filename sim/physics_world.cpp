@@ -100,7 +100,38 @@ PhysicsWorld::~PhysicsWorld() {
 
 void PhysicsWorld::step() {
   const double h = solverStepSeconds();
-  for (int i = 0; i < settings_.substeps; ++i) world_->stepSimulation(h, 0, h);
+  // Bullet clears the forces and joint torques applied to a multibody at the end of every
+  // stepSimulation call. What the caller applied before step() is the zero-order hold of the whole
+  // physics step, so it is re-applied before every further substep. Without this the arm got only
+  // 1/substeps of its torques: with the 13 substeps of a thin shell, gravity compensation failed and
+  // the tcp sagged 266 mm off its plan (docs/catalog.md).
+  struct Held {
+    btMultiBody* body;
+    btVector3 force, torque;
+    std::vector<btScalar> joint;  // per dof, in link order
+  };
+  std::vector<Held> held;
+  if (settings_.substeps > 1) {
+    for (int b = 0; b < world_->getNumMultibodies(); ++b) {
+      btMultiBody* mb = world_->getMultiBody(b);
+      Held x{mb, mb->getBaseForce(), mb->getBaseTorque(), {}};
+      for (int l = 0; l < mb->getNumLinks(); ++l)
+        for (int d = 0; d < mb->getLink(l).m_dofCount; ++d) x.joint.push_back(mb->getJointTorqueMultiDof(l)[d]);
+      held.push_back(std::move(x));
+    }
+  }
+  for (int i = 0; i < settings_.substeps; ++i) {
+    if (i > 0) {  // the first substep sees what the caller applied
+      for (const Held& x : held) {
+        x.body->addBaseForce(x.force);
+        x.body->addBaseTorque(x.torque);
+        std::size_t k = 0;
+        for (int l = 0; l < x.body->getNumLinks(); ++l)
+          for (int d = 0; d < x.body->getLink(l).m_dofCount; ++d) x.body->addJointTorqueMultiDof(l, d, x.joint[k++]);
+      }
+    }
+    world_->stepSimulation(h, 0, h);
+  }
   time_us_ += settings_.step_us;
 }
 

@@ -76,7 +76,14 @@ SoftBody::SoftBody(btDeformableMultiBodyDynamicsWorld& world, const TetMesh& res
   }
   // Links carry no force here (the Neo-Hookean force does); Bullet uses them for bounds and drawing.
   for (const auto& e : edges) body_->appendLink(e.first, e.second, nullptr, false);
-  for (const auto& f : rest_mesh_O.surface) body_->appendFace(f[0], f[1], f[2]);
+  // Bullet 3.24 builds its face tree by pairing edge-adjacent faces bottom-up and never finishes
+  // when the faces fall into several pieces: a closed shell (bottle, clamshell), whose cavity
+  // lining is a second piece, hung in its first step. Node contacts, the only contacts used here,
+  // need no faces, so Bullet gets the outside only.
+  const std::vector<std::array<int, 3>> outside = outerSurface(rest_mesh_O);
+  TWIN_DEMAND(edgeConnectedPieces(outside) == 1,
+              "a soft body's outer surface must be one piece (Bullet 3.24 hangs on several)");
+  for (const auto& f : outside) body_->appendFace(f[0], f[1], f[2]);
   for (int i = 0; i < n; ++i) {
     TWIN_DEMAND(node_mass_kg_[static_cast<std::size_t>(i)] > 0, "soft-body node belongs to no tetrahedron");
     body_->setMass(i, node_mass_kg_[static_cast<std::size_t>(i)]);

@@ -1,6 +1,7 @@
 #include "sim/tet_mesh.h"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -174,6 +175,40 @@ void validate(const TetMesh& mesh) {
                                       " triangles) is not the outward boundary of the tets (" +
                                       std::to_string(expected.size()) + " triangles)");
   TWIN_DEMAND(isClosed(mesh.surface), "boundary surface is open or not edge-manifold");
+  for (const Tri& t : mesh.cavity)
+    TWIN_DEMAND(std::binary_search(actual.begin(), actual.end(), canonicalRotation(t)),
+                "cavity face (" + std::to_string(t[0]) + "," + std::to_string(t[1]) + "," + std::to_string(t[2]) +
+                    ") is not a surface face");
+}
+
+std::vector<Tri> outerSurface(const TetMesh& mesh) {
+  std::vector<Tri> lining = mesh.cavity;
+  for (Tri& t : lining) t = canonicalRotation(t);
+  std::sort(lining.begin(), lining.end());
+  std::vector<Tri> outer;
+  for (const Tri& t : mesh.surface)
+    if (!std::binary_search(lining.begin(), lining.end(), canonicalRotation(t))) outer.push_back(t);
+  return outer;
+}
+
+int edgeConnectedPieces(const std::vector<Tri>& faces) {
+  std::vector<int> parent(faces.size());
+  for (std::size_t i = 0; i < faces.size(); ++i) parent[i] = static_cast<int>(i);
+  auto root = [&](int x) {
+    while (parent[static_cast<std::size_t>(x)] != x)
+      x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+    return x;
+  };
+  std::map<std::pair<int, int>, int> first_face_of_edge;
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const int a = faces[i][k], b = faces[i][(k + 1) % 3];
+      const auto [it, fresh] = first_face_of_edge.emplace(std::make_pair(std::min(a, b), std::max(a, b)), static_cast<int>(i));
+      if (!fresh) parent[static_cast<std::size_t>(root(static_cast<int>(i)))] = root(it->second);
+    }
+  int pieces = 0;
+  for (std::size_t i = 0; i < faces.size(); ++i) pieces += root(static_cast<int>(i)) == static_cast<int>(i) ? 1 : 0;
+  return pieces;
 }
 
 std::vector<double> surfaceTributaryAreas(const TetMesh& mesh) {

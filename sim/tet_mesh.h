@@ -17,6 +17,11 @@ struct TetMesh {
   std::vector<std::array<int, 4>> tets;
   /// Boundary faces, counter-clockwise seen from outside (right-hand normal points outward).
   std::vector<std::array<int, 3>> surface;
+  /// The faces of `surface` that line a hollow body's cavity (inner walls and floor), oriented as
+  /// in `surface`; empty for a solid body. A shell that buckles loses the volume its outer surface
+  /// encloses (walls plus cavity), not wall material, so the observer needs to know which faces
+  /// bound the cavity: an open cavity is capped across its mouth (sim/enclosed_volume.h).
+  std::vector<std::array<int, 3>> cavity;
 };
 
 /// det[b-a, c-a, d-a] / 6: positive when d lies on the side of (a,b,c) that a->b->c winds around.
@@ -57,9 +62,16 @@ std::vector<double> surfaceTributaryAreas(const TetMesh& mesh);
 /// totalVolume() for a valid mesh, so it checks orientation and closure at once.
 double surfaceEnclosedVolume(const TetMesh& mesh);
 
+/// `surface` without the faces in `cavity`: the outside of the body (and the rim of an open cavity).
+std::vector<std::array<int, 3>> outerSurface(const TetMesh& mesh);
+/// Number of pieces the triangles fall into, two triangles being in one piece when they share an
+/// edge. A closed hollow body's surface has two: its outside and its cavity lining.
+int edgeConnectedPieces(const std::vector<std::array<int, 3>>& faces);
+
 /// Throws twin::InvariantError naming the first problem: an index out of range or repeated in a
 /// tet, a tet with signed volume <= 0, a node used by no tet, a face shared by more than two tets,
-/// a surface that differs from extractSurface(tets), or a surface that is not closed.
+/// a surface that differs from extractSurface(tets), a surface that is not closed, or a cavity
+/// face that is not a surface face.
 void validate(const TetMesh& mesh);
 
 }  // namespace twin

@@ -1,6 +1,7 @@
 #include "sim/tet_mesh_generators.h"
 
 #include <algorithm>
+#include <array>
 #include <functional>
 #include <string>
 #include <utility>
@@ -70,10 +71,12 @@ TetMesh buildGridMesh(const std::vector<double>& x, const std::vector<double>& y
   auto gridIndex = [&](int i, int j, int k) { return i + (n[0] + 1) * (j + (n[1] + 1) * k); };
   std::vector<int> compact(static_cast<std::size_t>((n[0] + 1) * (n[1] + 1) * (n[2] + 1)), -1);
   TetMesh mesh;
+  std::vector<std::array<int, 3>> gridOf;  // grid indices (i, j, k) of each mesh node
   auto nodeOf = [&](int i, int j, int k) {
     int& id = compact[static_cast<std::size_t>(gridIndex(i, j, k))];
     if (id < 0) {  // number nodes in order of first use: no unused nodes by construction
       id = static_cast<int>(mesh.nodes.size());
+      gridOf.push_back({i, j, k});
       mesh.nodes.push_back(map(Eigen::Vector3d(x[static_cast<std::size_t>(i)], y[static_cast<std::size_t>(j)],
                                                z[static_cast<std::size_t>(k)])));
     }
@@ -115,6 +118,17 @@ TetMesh buildGridMesh(const std::vector<double>& x, const std::vector<double>& y
   const Eigen::Vector3d centre = 0.5 * (lo + hi);
   for (auto& p : mesh.nodes) p -= centre;
   mesh.surface = extractSurface(mesh.tets);
+  // A boundary face lies in a grid plane. On the grid's outer planes it is the body's outside; on
+  // an inner plane the cell beyond it was masked out, so it lines a cavity (the only use of masks).
+  for (const auto& f : mesh.surface)
+    for (int a = 0; a < 3; ++a) {
+      const int g = gridOf[static_cast<std::size_t>(f[0])][static_cast<std::size_t>(a)];
+      if (gridOf[static_cast<std::size_t>(f[1])][static_cast<std::size_t>(a)] != g ||
+          gridOf[static_cast<std::size_t>(f[2])][static_cast<std::size_t>(a)] != g)
+        continue;
+      if (g > 0 && g < n[a]) mesh.cavity.push_back(f);
+      break;
+    }
   validate(mesh);
   return mesh;
 }

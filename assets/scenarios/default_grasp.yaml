@@ -14,6 +14,7 @@ object:
   size_m: [0.065, 0.065, 0.065]   # 65 mm diameter
   cell_size_m: 0.013              # 5 cells across: 216 nodes (odd, so a flat facet rests on the table)
   position_xy_m: [-0.45, -0.13]
+  damage_like: foam_ball          # judged by the catalog foam_ball's permanent-set rule (docs/catalog.md)
   material:
     youngs_modulus_Pa: 4.0e4      # soft PU foam ball, tens of kPa (materials-and-damage.md)
     poisson_ratio: 0.3

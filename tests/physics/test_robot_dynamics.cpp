@@ -9,12 +9,14 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletSoftBody/btDeformableMultiBodyDynamicsWorld.h>
 
 #include <cstdio>
 #include <memory>
 #include <random>
 
 #include "core/arm_kinematics.h"
+#include "sim/physics_world.h"
 #include "sim/robot_multibody.h"
 #include "sim/urdf_loader.h"
 
@@ -222,6 +224,36 @@ TEST_F(RobotDynamicsTest, FingerMotorsHoldTargetsAndReadBackTheirForce) {
   }
   EXPECT_NEAR(mb.fingerPositions()(0), 0.0425, 2e-4);
   EXPECT_NEAR(mb.fingerPositions()(1), 0.0425, 2e-4);
+}
+
+}  // namespace
+}  // namespace twin
+
+namespace twin {
+namespace {
+
+// PhysicsWorld::step() runs several Bullet substeps when a stiff soft body needs them; torques the
+// caller applied once per step must act through all of them (Bullet clears them after each). With
+// 1/substeps of the gravity compensation the arm sagged (266 mm at the 13 substeps of a thin cup).
+TEST_F(RobotDynamicsTest, GravityCompensationHoldsThroughPhysicsWorldSubsteps) {
+  for (const int substeps : {1, 4}) {
+    PhysicsSettings settings;
+    settings.substeps = substeps;
+    PhysicsWorld world(settings);
+    RobotMultibodyOptions opt;
+    opt.time_step_s = world.solverStepSeconds();
+    RobotMultibody mb(robot_, world.bullet(), Eigen::Isometry3d::Identity(), opt);
+    const ArmKinematics arm(robot_);
+    mb.setArmState(pose_);
+    double worst = 0;
+    for (int step = 0; step < 2000; ++step) {  // 1 s
+      mb.applyArmTorques(arm.gravityTorques(mb.armPositions(), settings.gravity_W));
+      world.step();
+      worst = std::max(worst, (mb.armPositions() - pose_).cwiseAbs().maxCoeff());
+    }
+    std::printf("substeps %d: worst joint drift over 1 s = %.3g deg\n", substeps, worst * 180 / kPi);
+    EXPECT_LT(worst, 0.1 * kPi / 180) << substeps << " substeps: drift " << worst * 180 / kPi << " deg";
+  }
 }
 
 }  // namespace

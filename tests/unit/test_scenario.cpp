@@ -2,6 +2,7 @@
 
 #include "core/config.h"
 #include "core/error.h"
+#include "sim/grasp_scene.h"
 #include "sim/scenario.h"
 
 using namespace twin;
@@ -47,4 +48,20 @@ TEST(Scenario, BadInputNamesFileFieldAndExpectation) {
 
 TEST(Scenario, ShippedScenariosLoad) {
   EXPECT_NO_THROW(loadScenario(std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml"));
+}
+
+// A custom object can borrow a catalog category's damage rule; a wrong name or a catalog object
+// (which has its own rule) is refused with the field named.
+TEST(Scenario, DamageLikeBorrowsACategorysRuleAndIsChecked) {
+  const Scenario s = parseScenario(ConfigNode::loadString("object:\n  damage_like: foam_ball\n", "scn.yaml"));
+  EXPECT_EQ(s.object.damage_like, "foam_ball");
+  const ResolvedObject r = resolveObject(s);
+  EXPECT_TRUE(r.has_damage_rule);
+  EXPECT_EQ(r.damage_rule, DamageRule::permanent_set);
+  EXPECT_TRUE(r.damage_thresholds[DamageCriterion::compressive_strain].has_value());
+  EXPECT_FALSE(resolveObject(parseScenario(ConfigNode::loadString("name: x\n", "scn.yaml"))).has_damage_rule);
+  std::string m = errorOf("object:\n  damage_like: no_such_thing\n");
+  EXPECT_NE(m.find("object.damage_like"), std::string::npos) << m;
+  m = errorOf("object:\n  category: tomato\n  damage_like: foam_ball\n");
+  EXPECT_NE(m.find("object.damage_like"), std::string::npos) << m;
 }

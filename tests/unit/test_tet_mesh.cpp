@@ -100,6 +100,42 @@ TEST(TetMesh, ValidateRejectsBrokenMeshes) {
   TetMesh outOfRange = good;
   outOfRange.tets[0][0] = static_cast<int>(good.nodes.size());
   EXPECT_THROW(twin::validate(outOfRange), twin::InvariantError);
+  TetMesh strayCavity = good;  // a cavity face must be one of the surface faces, same orientation
+  strayCavity.cavity.push_back({good.surface[0][0], good.surface[0][2], good.surface[0][1]});
+  EXPECT_THROW(twin::validate(strayCavity), twin::InvariantError);
+}
+
+TEST(TetMeshGenerators, HollowBodiesMarkTheFacesLiningTheirCavity) {
+  const double Ro = 0.038, H = 0.095, t = 0.005;
+  for (bool open : {false, true}) {
+    const TetMesh cup = twin::makeHollowCylinder(Ro, H, t, 0.018, open);
+    ASSERT_FALSE(cup.cavity.empty());
+    // Lining faces are the inner wall (radius Ro - t) and the inner faces of bottom and top.
+    for (const auto& f : cup.cavity) {
+      const V c = (cup.nodes[f[0]] + cup.nodes[f[1]] + cup.nodes[f[2]]) / 3.0;
+      const bool on_inner_wall = std::hypot(c.x(), c.y()) < Ro - t + 1e-9;
+      const bool on_floor_or_lid = std::abs(std::abs(c.z()) - (0.5 * H - t)) < 1e-9;
+      EXPECT_TRUE(on_inner_wall || on_floor_or_lid) << c.transpose();
+    }
+  }
+  const TetMesh box = twin::makeHollowBox(V(0.06, 0.04, 0.05), 0.004, 0.012);
+  double lining = 0;
+  for (const auto& f : box.cavity)
+    lining += 0.5 * (box.nodes[f[1]] - box.nodes[f[0]]).cross(box.nodes[f[2]] - box.nodes[f[0]]).norm();
+  EXPECT_NEAR(lining, 2 * (0.052 * 0.032 + 0.052 * 0.042 + 0.032 * 0.042), 1e-12);  // the cavity's six faces
+  EXPECT_TRUE(twin::makeCylinder(0.02, 0.06, 0.01).cavity.empty());
+}
+
+TEST(TetMeshGenerators, OuterSurfaceOfEveryBodyIsOnePiece) {
+  // Bullet 3.24 hangs on a soft body whose faces fall into several pieces (sim/soft_body.cpp).
+  const TetMesh closed = twin::makeHollowCylinder(0.0325, 0.2, 0.006, 0.02);
+  EXPECT_EQ(twin::edgeConnectedPieces(closed.surface), 2);  // outside and cavity lining
+  EXPECT_EQ(twin::edgeConnectedPieces(twin::outerSurface(closed)), 1);
+  EXPECT_EQ(twin::outerSurface(closed).size(), closed.surface.size() - closed.cavity.size());
+  for (const TetMesh& m : {twin::makeHollowCylinder(0.038, 0.095, 0.005, 0.018, true),
+                           twin::makeHollowBox(V(0.12, 0.075, 0.05), 0.005, 0.02),
+                           twin::makeHollowBox(V(0.14, 0.075, 0.025), 0.006, 0.018, true), twin::makeSphere(0.03, 0.01)})
+    EXPECT_EQ(twin::edgeConnectedPieces(twin::outerSurface(m)), 1);
 }
 
 TEST(TetMeshGenerators, BoxIsExactWithKuhnQuality) {
