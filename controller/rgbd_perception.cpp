@@ -182,6 +182,7 @@ int graspCandidates(const PerceivedObject& object, OperationRegion region, doubl
   double z = table_height_m + 0.5 * height;
   if (region == OperationRegion::kTopCap) z = std::max(object.top_z_m - g.top_cap_depth_m, z);
   z = std::max(z, table_height_m + g.pad_half_height_m + g.table_clearance_m);
+  z = std::max(z, table_height_m + g.fingertip_below_tcp_m + g.fingertip_clearance_m);
   const Eigen::Vector2d minor(-object.major_axis_W.y(), object.major_axis_W.x());
   const Eigen::Vector2d closing_dirs[2] = {minor, object.major_axis_W};
   const double widths[2] = {object.size_m.y(), object.size_m.x()};

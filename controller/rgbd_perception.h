@@ -47,6 +47,11 @@ struct GraspCandidate {
 struct GraspGeometry {
   double pad_half_height_m = 0.012625;  ///< half the pad's extent along tool z (docs/robot.md)
   double table_clearance_m = 0.004;     ///< pad bottom edge above the table
+  /// How far the finger tips reach below the tcp (URDF finger.obj: 7.4 mm past the pad's lower
+  /// edge). Measured: with only the pad clear of the table (tcp 20 mm up on a 14 mm sponge) the tips
+  /// dragged on the table, the finger motors read 0.66 N of friction and the fingers never closed.
+  double fingertip_below_tcp_m = 0.020;
+  double fingertip_clearance_m = 0.003;  ///< finger tips above the table
   double max_width_m = 0.080;           ///< widest object the 85 mm stroke closes on with margin
   double top_cap_depth_m = 0.016;       ///< tcp below the top for top_cap grasps
 };
