@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "sim/mesh_loader.h"
 #include "sim/object_catalog.h"
 #include "sim/object_variation.h"
 #include "sim/stable_step.h"
@@ -20,7 +21,8 @@ namespace {
 
 // Grasp heights. The pad is the GelSight Mini gel, 25.25 mm tall and centred on the tcp.
 constexpr double kPadHalfHeight_m = 0.0126;
-constexpr double kLowestTcp_m = 0.014;       // pads' lower edge 1.4 mm above the table
+constexpr double kPadTableClearance_m = 0.0014;  // pads' lower edge above the table
+constexpr double kTipTableClearance_m = 0.003;   // finger tips above the table
 constexpr double kBelowTop_m = 0.015;        // body_center, side_wall: tcp at least this far below the top
 constexpr double kRimClearance_m = 0.003;    // top_cap: pads' upper edge this far below the top
 constexpr double kPalmClearance_m = 0.005;   // the palm stays this far above the object's top
@@ -42,6 +44,28 @@ double palmAboveTcp(const RobotDescription& d) {
   }
   TWIN_DEMAND(std::isfinite(lowest), "the tcp's parent link '" + j->parent_link + "' has no collision box");
   return lowest;
+}
+
+// How far the finger tips reach past the tcp along the approach axis, fingers open, from the
+// fingers' collision meshes. They reach 7.4 mm past the pads: measured in the closed loop, a grasp
+// height that kept only the pads off the table dragged the tips on it and stalled the fingers.
+double fingerTipsBelowTcp(const RobotDescription& d) {
+  const auto pose = [&](const std::string& link) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    for (const JointDescription* j : d.chainTo(link)) X = X * j->X_PJ;  // fingers open: joints at 0
+    return X;
+  };
+  const Eigen::Isometry3d X_TB = pose("tcp").inverse();
+  double deepest = 0;
+  for (const char* finger : {"left_finger", "right_finger"}) {
+    const Eigen::Isometry3d X_TF = X_TB * pose(finger);
+    for (const GeometryDescription& g : d.link(finger).collisions) {
+      if (g.type != GeometryDescription::Type::kMesh) continue;
+      for (const Eigen::Vector3d& v : loadTriangleMesh(g.mesh_path, g.mesh_scale).vertices_m)
+        deepest = std::max(deepest, (X_TF * g.X_LG * v).z());
+    }
+  }
+  return deepest;
 }
 
 }  // namespace
@@ -120,7 +144,8 @@ GraspScene::GraspScene(const Scenario& scenario)
   // Measured: at mid-height of the 95 mm PET cup the palm came down on the rim and crushed it
   // before the pads closed.
   z = std::max(z, top_z + kPalmClearance_m - palmAboveTcp(description_));
-  X_WG_.translation().z() = std::max(kLowestTcp_m, z);
+  const double lowest = std::max(kPadHalfHeight_m + kPadTableClearance_m, fingerTipsBelowTcp(description_) + kTipTableClearance_m);
+  X_WG_.translation().z() = std::max(lowest, z);
 }
 
 }  // namespace twin

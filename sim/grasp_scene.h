@@ -69,7 +69,7 @@ class GraspScene {
   /// top_cap the pads' upper edge just below the object's top (a cup's rim, a bottle's shoulder),
   /// otherwise mid-height but no higher than 15 mm below the top. Never so low that the gripper
   /// body (the palm, 40 mm above the tcp in the URDF) meets the object's top, nor that the pads
-  /// (25 mm tall, centred on the tcp) meet the table.
+  /// (25 mm tall, centred on the tcp) or the finger tips (20 mm below the tcp) meet the table.
   const Eigen::Isometry3d& graspPose() const { return X_WG_; }
   const ResolvedObject& resolvedObject() const { return resolved_; }
 

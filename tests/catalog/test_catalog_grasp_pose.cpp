@@ -13,6 +13,7 @@ using namespace twin;
 namespace {
 constexpr double kPadHalfHeight_m = 0.0126;  // GelSight Mini gel, 25.25 mm tall, centred on the tcp
 constexpr double kPalmAboveTcp_m = 0.04;     // gripper body underside: tool z 0.10 m, tcp at 0.14 m
+constexpr double kTipsBelowTcp_m = 0.020;    // finger tips: URDF finger.obj, 7.4 mm past the pads
 }  // namespace
 
 TEST(CatalogGraspPose, PalmClearsTheTopPadsClearTheTableAndTopCapHoldsNearTheTop) {
@@ -27,6 +28,7 @@ TEST(CatalogGraspPose, PalmClearsTheTopPadsClearTheTableAndTopCapHoldsNearTheTop
     const double tcp = scene.graspPose().translation().z();
     EXPECT_GT(tcp + kPalmAboveTcp_m, top) << "the palm would press on the object's top";
     EXPECT_GT(tcp - kPadHalfHeight_m, 0.0) << "the pads would touch the table";
+    EXPECT_GT(tcp - kTipsBelowTcp_m, 0.0) << "the finger tips would drag on the table";
     EXPECT_LT(tcp - kPadHalfHeight_m, top) << "the pads would close above the object";
     if (spec.region == Region::top_cap && top > 2 * kPadHalfHeight_m + 0.02) {
       EXPECT_NEAR(tcp + kPadHalfHeight_m, top, 0.005) << "top_cap: the pads' upper edge belongs just under the top";
