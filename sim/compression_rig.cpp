@@ -17,17 +17,6 @@ Eigen::Isometry3d at(double x, double y, double z) {
   return X;
 }
 
-/// Height between the lowest and highest node: nodes rest one margin off surfaces, so heights are
-/// taken from nodes, never from collider positions.
-double nodeHeight(const SoftBody& b) {
-  double lo = 1e9, hi = -1e9;
-  for (int i = 0; i < b.nodeCount(); ++i) {
-    lo = std::min(lo, b.nodePosition(i).z());
-    hi = std::max(hi, b.nodePosition(i).z());
-  }
-  return hi - lo;
-}
-
 }  // namespace
 
 CompressionResult runCompression(const TetMesh& mesh, const SoftMaterial& material, const CompressionSetup& setup,
@@ -51,7 +40,7 @@ CompressionResult runCompression(const TetMesh& mesh, const SoftMaterial& materi
   out.substeps = s.substeps;
   out.nodes = body.nodeCount();
   for (int i = 0; i < setup.settle_steps; ++i) world.step();
-  out.free_height_m = nodeHeight(body);
+  out.free_height_m = nodeExtentZ(body);
   const Eigen::Vector3d com0 = body.centreOfMass();
   double top = -1e9;
   for (int i = 0; i < body.nodeCount(); ++i) top = std::max(top, body.nodePosition(i).z());
@@ -71,7 +60,7 @@ CompressionResult runCompression(const TetMesh& mesh, const SoftMaterial& materi
   }
   const double hold_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - hold_start).count();
   out.ms_per_step_hold = setup.hold_steps > 0 ? hold_s * 1e3 / setup.hold_steps : 0;
-  out.approach_m = out.free_height_m - nodeHeight(body);
+  out.approach_m = out.free_height_m - nodeExtentZ(body);
   out.plate_error_m = plate.position() - (contact_q + setup.press_m);
   out.lateral_drift_m = (body.centreOfMass() - com0).head<2>().norm();
   return out;

@@ -105,24 +105,22 @@ void PhysicsWorld::step() {
   // physics step, so it is re-applied before every further substep. Without this the arm got only
   // 1/substeps of its torques: with the 13 substeps of a thin shell, gravity compensation failed and
   // the tcp sagged 266 mm off its plan (docs/catalog.md).
-  struct Held {
-    btMultiBody* body;
-    btVector3 force, torque;
-    std::vector<btScalar> joint;  // per dof, in link order
-  };
-  std::vector<Held> held;
   if (settings_.substeps > 1) {
+    held_.resize(static_cast<std::size_t>(world_->getNumMultibodies()));
     for (int b = 0; b < world_->getNumMultibodies(); ++b) {
       btMultiBody* mb = world_->getMultiBody(b);
-      Held x{mb, mb->getBaseForce(), mb->getBaseTorque(), {}};
+      HeldLoads& x = held_[static_cast<std::size_t>(b)];
+      x.body = mb;
+      x.force = mb->getBaseForce();
+      x.torque = mb->getBaseTorque();
+      x.joint.clear();  // keeps its capacity: no allocation after the first step
       for (int l = 0; l < mb->getNumLinks(); ++l)
         for (int d = 0; d < mb->getLink(l).m_dofCount; ++d) x.joint.push_back(mb->getJointTorqueMultiDof(l)[d]);
-      held.push_back(std::move(x));
     }
   }
   for (int i = 0; i < settings_.substeps; ++i) {
     if (i > 0) {  // the first substep sees what the caller applied
-      for (const Held& x : held) {
+      for (const HeldLoads& x : held_) {
         x.body->addBaseForce(x.force);
         x.body->addBaseTorque(x.torque);
         std::size_t k = 0;

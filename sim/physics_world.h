@@ -3,6 +3,7 @@
 // by exactly one fixed step per call (stepSimulation(h, 0): no hidden accumulator, no
 // interpolation), so simulated time is the integer tick count times h.
 #include <Eigen/Geometry>
+#include <LinearMath/btVector3.h>
 #include <memory>
 #include <vector>
 
@@ -69,6 +70,14 @@ class PhysicsWorld {
   btDeformableMultiBodyDynamicsWorld* world_ = nullptr;  // owned by parts_
   std::vector<std::unique_ptr<SoftBody>> soft_bodies_;
   TimeUs time_us_ = 0;
+  /// What the caller applied to each multibody before step(), re-applied before every further
+  /// substep (step() says why). A member so that the physics tick does not allocate.
+  struct HeldLoads {
+    btMultiBody* body = nullptr;
+    btVector3 force, torque;
+    std::vector<btScalar> joint;  // per dof, in link order
+  };
+  std::vector<HeldLoads> held_;
 };
 
 }  // namespace twin

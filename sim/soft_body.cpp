@@ -157,4 +157,13 @@ bool SoftBody::allFinite() const {
   return true;
 }
 
+double nodeExtentZ(const SoftBody& body) {
+  double lo = 1e9, hi = -1e9;
+  for (int i = 0; i < body.nodeCount(); ++i) {
+    lo = std::min(lo, body.nodePosition(i).z());
+    hi = std::max(hi, body.nodePosition(i).z());
+  }
+  return hi - lo;
+}
+
 }  // namespace twin

@@ -60,4 +60,8 @@ class SoftBody {
   double total_mass_kg_ = 0;
 };
 
+/// Height between the body's lowest and highest node (m). Nodes rest one margin off surfaces, so
+/// heights are taken from nodes, never from collider positions.
+double nodeExtentZ(const SoftBody& body);
+
 }  // namespace twin

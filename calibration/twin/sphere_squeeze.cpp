@@ -51,16 +51,6 @@ struct Window {
   }
 };
 
-/// Extent of the body's nodes along z (m).
-double nodeExtentZ(const SoftBody& b) {
-  double lo = 1e9, hi = -1e9;
-  for (int i = 0; i < b.nodeCount(); ++i) {
-    lo = std::min(lo, b.nodePosition(i).z());
-    hi = std::max(hi, b.nodePosition(i).z());
-  }
-  return hi - lo;
-}
-
 }  // namespace
 
 SphereSqueezeResult runSphereSqueeze(const SphereSqueezeSpec& spec) {
