@@ -34,12 +34,16 @@ ConfigNode ConfigNode::loadFile(const std::string& path) {
   }
 }
 
-ConfigNode ConfigNode::loadString(const std::string& text, const std::string& origin) {
+YAML::Node parseYamlText(const std::string& text, const std::string& origin) {
   try {
-    return ConfigNode(YAML::Load(text), origin, "");
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(origin, "", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
+}
+
+ConfigNode ConfigNode::loadString(const std::string& text, const std::string& origin) {
+  return ConfigNode(parseYamlText(text, origin), origin, "");
 }
 
 ConfigNode::ConfigNode(YAML::Node node, std::string file, std::string path)

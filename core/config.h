@@ -11,6 +11,10 @@
 
 namespace twin {
 
+/// Parses YAML text into a raw node; a syntax error is an InputError naming `origin` and the line.
+/// For readers that need the raw tree (key iteration, null checks) next to ConfigNode's typed access.
+YAML::Node parseYamlText(const std::string& text, const std::string& origin);
+
 class ConfigNode {
  public:
   /// Parses a YAML file; a syntax error or a missing file is an InputError naming the file.

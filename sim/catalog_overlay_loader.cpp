@@ -97,12 +97,7 @@ void applyDamage(const ConfigNode& d, const YAML::Node& raw, CategorySpec& spec,
 
 std::vector<std::string> applyCatalogOverlayText(ObjectCatalog& catalog, const std::string& yaml_text,
                                                  const std::string& origin) {
-  YAML::Node raw;
-  try {
-    raw = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(origin, "", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  const YAML::Node raw = parseYamlText(yaml_text, origin);
   if (!raw.IsMap()) throw InputError(origin, "", "expected a map with format and objects (a twin-catalog-overlay-v1 file)");
   const ConfigNode root(raw, origin, "");
   root.allowOnly({"format", "objects", "materials"});

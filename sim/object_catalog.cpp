@@ -312,12 +312,7 @@ ObjectCatalog loadObjectCatalog(const std::string& path) {
 }
 
 ObjectCatalog parseObjectCatalog(const std::string& yaml_text, const std::string& origin) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(origin, "", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  const YAML::Node root = parseYamlText(yaml_text, origin);
   if (!root.IsMap()) throw InputError(origin, "", "expected a map with format, placement and categories");
   return parseRoot(root, origin);
 }
