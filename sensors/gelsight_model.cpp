@@ -4,9 +4,24 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "sensors/image_noise.h"
+#include "sensors/vector_clones.h"
 
 namespace twin {
 namespace {
+
+// img = background x marker factor x LED intensity, per pixel and channel: the untouched gel.
+TWIN_VECTOR_CLONES
+void litBackground(const float* __restrict bg, const float* __restrict marker_factor, const float* __restrict led,
+                   float* __restrict img, int pixels) {
+  const float l0 = led[0], l1 = led[1], l2 = led[2];
+  for (int i = 0; i < pixels; ++i) {
+    const float m = marker_factor[i];
+    img[3 * i] = bg[3 * i] * m * l0;
+    img[3 * i + 1] = bg[3 * i + 1] * m * l1;
+    img[3 * i + 2] = bg[3 * i + 2] * m * l2;
+  }
+}
 
 TactilePipelineParams resolvedPipeline(const GelSightParams& p) {
   TactilePipelineParams q = p.pipeline;
@@ -31,6 +46,7 @@ GelSightModel::GelSightModel(const GelSightParams& params, const Rng& rng, int f
               "gel thickness must be positive and below the LED distance");
   TWIN_DEMAND(params.gel.shear_decay_mm > 0, "shear decay length must be positive");
   setDegradation(params.degradation);
+  initMarkerFactor();
   // The pipeline's reference frame: the untouched pad, averaged over many frames (noise-free).
   TactileMsg ref;
   ref.rgb.resize(static_cast<std::size_t>(g.pixels()) * 3);
@@ -141,13 +157,64 @@ void GelSightModel::computeMarkerPositions(const TactileContactInput& contact) {
   }
 }
 
+void GelSightModel::initMarkerFactor() {
+  const TactileGrid& g = params_.grid;
+  const TactileOptics& o = params_.optics;
+  marker_rest_factor_.assign(g.pixels(), 1.f);
+  marker_rest_boxes_.clear();
+  for (const Eigen::Vector2d& p : marker_rest_px_) {
+    stampMarker(g, o, p.x(), p.y(), marker_rest_factor_);
+    marker_rest_boxes_.push_back(markerStampBox(g, o, p.x(), p.y()));
+  }
+  // Restoring one moved marker's rest box must not erase a neighbour's dot.
+  marker_boxes_disjoint_ = true;
+  for (std::size_t a = 0; a < marker_rest_boxes_.size(); ++a)
+    for (std::size_t b = a + 1; b < marker_rest_boxes_.size(); ++b) {
+      const PixelBox &A = marker_rest_boxes_[a], &B = marker_rest_boxes_[b];
+      if (!(A.u1 < B.u0 || B.u1 < A.u0 || A.v1 < B.v0 || B.v1 < A.v0)) marker_boxes_disjoint_ = false;
+    }
+  marker_factor_ = marker_rest_factor_;
+  marker_dirty_.clear();
+}
+
+void GelSightModel::updateMarkerFactor() {
+  const TactileGrid& g = params_.grid;
+  const TactileOptics& o = params_.optics;
+  const int W = g.width_px;
+  for (const PixelBox& b : marker_dirty_)
+    for (int v = b.v0; v <= b.v1; ++v)
+      std::copy(marker_rest_factor_.begin() + v * W + b.u0, marker_rest_factor_.begin() + v * W + b.u1 + 1,
+                marker_factor_.begin() + v * W + b.u0);
+  marker_dirty_.clear();
+  const std::vector<Eigen::Vector2d>& at = truth_.marker_px;
+  if (!marker_boxes_disjoint_) {
+    std::fill(marker_factor_.begin(), marker_factor_.end(), 1.f);
+    for (const Eigen::Vector2d& p : at) stampMarker(g, o, p.x(), p.y(), marker_factor_);
+    marker_dirty_.push_back(PixelBox{0, 0, W - 1, g.height_px - 1});
+    return;
+  }
+  moved_markers_.clear();
+  for (std::size_t m = 0; m < at.size(); ++m)
+    if (at[m] != marker_rest_px_[m]) moved_markers_.push_back(static_cast<int>(m));
+  // All rest dots of moved markers go first, then they are drawn where they are now, so a moved
+  // dot overlapping another's rest box is not erased by it.
+  for (int m : moved_markers_) {
+    const PixelBox& b = marker_rest_boxes_[m];
+    for (int v = b.v0; v <= b.v1; ++v) std::fill(marker_factor_.begin() + v * W + b.u0, marker_factor_.begin() + v * W + b.u1 + 1, 1.f);
+    marker_dirty_.push_back(b);
+  }
+  for (int m : moved_markers_) {
+    stampMarker(g, o, at[m].x(), at[m].y(), marker_factor_);
+    marker_dirty_.push_back(markerStampBox(g, o, at[m].x(), at[m].y()));
+  }
+}
+
 void GelSightModel::renderImage(std::vector<std::uint8_t>& rgb, bool with_noise) {
   const TactileGrid& g = params_.grid;
   const TactileOptics& o = params_.optics;
   const TactileDegradation& dg = params_.degradation;
   const int W = g.width_px, H = g.height_px, N = W * H;
-  marker_factor_.assign(N, 1.f);
-  for (const Eigen::Vector2d& p : truth_.marker_px) stampMarker(g, o, p.x(), p.y(), marker_factor_);
+  updateMarkerFactor();
 
   // Shading ratios only where the gel is deformed (and one pixel around, for the gradient's reach);
   // 1 elsewhere. Stored for the box only.
@@ -191,46 +258,17 @@ void GelSightModel::renderImage(std::vector<std::uint8_t>& rgb, bool with_noise)
       for (int i = 0; i < N; ++i) image_f_[3 * i + c] = plane_[i];
     }
   } else {
-    for (int v = 0; v < H; ++v) {
-      const bool row_in = v >= sb.v0 && v <= sb.v1;
-      for (int u = 0; u < W; ++u) {
-        const int i = v * W + u;
-        const float m = marker_factor_[i];
-        float* out = &image_f_[3 * i];
-        const float* b = &bg_[3 * i];
-        out[0] = b[0] * m * led[0];
-        out[1] = b[1] * m * led[1];
-        out[2] = b[2] * m * led[2];
-        if (row_in && u >= sb.u0 && u <= sb.u1) {
-          const float* sh = &shade_[3 * ((v - sb.v0) * sbw + (u - sb.u0))];
-          out[0] *= sh[0];
-          out[1] *= sh[1];
-          out[2] *= sh[2];
-        }
-      }
+    litBackground(bg_.data(), marker_factor_.data(), led, image_f_.data(), N);
+    for (int v = sb.v0; v <= sb.v1; ++v) {
+      const float* sh = &shade_[3 * (v - sb.v0) * sbw];
+      float* out = &image_f_[3 * (v * W + sb.u0)];
+      for (int k = 0; k < 3 * sbw; ++k) out[k] *= sh[k];
     }
   }
   rgb.resize(static_cast<std::size_t>(N) * 3);
-  const auto q = [](float x) { return static_cast<std::uint8_t>(std::clamp(x + 0.5f, 0.f, 255.f)); };
-  const int n3 = 3 * N;
-  if (with_noise && o.noise_sigma_dn > 0) {
-    ImageNoise noise(rng_.next());
-    const float sigma = static_cast<float>(o.noise_sigma_dn);
-    int j = 0;
-    for (; j + 1 < n3; j += 2) {
-      float a, b;
-      noise.next2(a, b);
-      rgb[j] = q(image_f_[j] + sigma * a);
-      rgb[j + 1] = q(image_f_[j + 1] + sigma * b);
-    }
-    if (j < n3) {
-      float a, b;
-      noise.next2(a, b);
-      rgb[j] = q(image_f_[j] + sigma * a);
-    }
-  } else {
-    for (int j = 0; j < n3; ++j) rgb[j] = q(image_f_[j]);
-  }
+  const bool noisy = with_noise && o.noise_sigma_dn > 0;
+  quantiseWithNoise(image_f_.data(), rgb.data(), 3 * N, noisy ? static_cast<float>(o.noise_sigma_dn) : 0.f,
+                    noisy ? rng_.next() : 0);
   for (int i : dead_pixels_) rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = 0;
 }
 

@@ -102,6 +102,8 @@ class GelSightModel {
 
  private:
   void renderImage(std::vector<std::uint8_t>& rgb, bool with_noise);
+  void initMarkerFactor();
+  void updateMarkerFactor();
   void computeMarkerPositions(const TactileContactInput& contact);
   Eigen::Vector2d objectShiftAt(int pixel, double x_mm, double y_mm, bool per_vertex) const;
 
@@ -123,8 +125,14 @@ class GelSightModel {
   Eigen::Vector2d shift_mm_ = Eigen::Vector2d::Zero();
   double angle_rad_ = 0;
   // Scratch.
-  std::vector<float> shear_x_, shear_y_, scratch_, marker_factor_, image_f_, shade_, plane_;
+  std::vector<float> shear_x_, shear_y_, scratch_, image_f_, shade_, plane_;
   PixelBox gel_box_;
+  // Marker factor of the current frame, kept incrementally: most markers sit at rest in most
+  // frames, so only the boxes of moved markers are re-stamped (and restored the frame after).
+  std::vector<float> marker_factor_, marker_rest_factor_;
+  std::vector<PixelBox> marker_rest_boxes_, marker_dirty_;
+  std::vector<int> moved_markers_;
+  bool marker_boxes_disjoint_ = true;  // else every frame re-stamps all markers
 };
 
 }  // namespace twin

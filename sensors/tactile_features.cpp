@@ -6,8 +6,55 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "sensors/vector_clones.h"
 
 namespace twin {
+
+namespace {
+
+// The per-value part of the feature pass over one row of interleaved RGB: gain-corrected values,
+// their ratio to the background and the absolute difference from the gain-scaled background (in
+// the camera's DN, so the contact threshold stays a fixed multiple of the camera noise when the
+// LEDs dim). Separate, with restrict-qualified pointers, so the compiler vectorises it.
+TWIN_VECTOR_CLONES
+void rowValues(const std::uint8_t* __restrict p, const float* __restrict ig, const float* __restrict gain,
+               const float* __restrict bg, const float* __restrict inv_bg, float* __restrict q,
+               float* __restrict ratio, float* __restrict diff, int n) {
+  for (int j = 0; j < n; ++j) {
+    const float x = p[j];
+    q[j] = x * ig[j];
+    ratio[j] = q[j] * inv_bg[j];
+    diff[j] = std::abs(x - gain[j] * bg[j]);
+  }
+}
+
+// Per pixel of the row: the luma ratio (markers and dead pixels are dark) and the summed difference.
+TWIN_VECTOR_CLONES
+void rowPixels(const float* __restrict q, const float* __restrict diff, const float* __restrict inv_luma,
+               float* __restrict luma_ratio, float* __restrict pixel_diff, int width) {
+  for (int u = 0; u < width; ++u) {
+    luma_ratio[u] = (q[3 * u] + q[3 * u + 1] + q[3 * u + 2]) * inv_luma[u];
+    pixel_diff[u] = diff[3 * u] + diff[3 * u + 1] + diff[3 * u + 2];
+  }
+}
+
+// Adds one row's pixels to their 2 x 2 blocks (kBlock pixels wide): difference, ratios per
+// channel, and whether any pixel is dark.
+constexpr int kBlock = 2;
+TWIN_VECTOR_CLONES
+void rowBlocks(const float* __restrict pixel_diff, const float* __restrict ratio_px, const float* __restrict luma_ratio,
+               float dark, float* __restrict diff, float* __restrict ratio, std::uint8_t* __restrict is_dark, int blocks) {
+  for (int bx = 0; bx < blocks; ++bx) {
+    const int u = kBlock * bx;
+    diff[bx] += pixel_diff[u] + pixel_diff[u + 1];
+    ratio[3 * bx] += ratio_px[3 * u] + ratio_px[3 * u + 3];
+    ratio[3 * bx + 1] += ratio_px[3 * u + 1] + ratio_px[3 * u + 4];
+    ratio[3 * bx + 2] += ratio_px[3 * u + 2] + ratio_px[3 * u + 5];
+    is_dark[bx] |= (luma_ratio[u] < dark) | (luma_ratio[u + 1] < dark);
+  }
+}
+
+}  // namespace
 
 double calibrateNormalForce(const std::vector<NormalForceSample>& samples) {
   double sif = 0, sii = 0;
@@ -60,41 +107,48 @@ Eigen::Vector3d TactileFeatureExtractor::estimateGain(const std::vector<std::uin
   return gain;
 }
 
-double TactileFeatureExtractor::trackMarker(const std::vector<std::uint8_t>& rgb, const Eigen::Vector3d& gain,
-                                            const Eigen::Vector2d& around, Eigen::Vector2d& centre) const {
+void TactileFeatureExtractor::computeLumaRatio(const std::vector<std::uint8_t>& rgb, const Eigen::Vector3d& gain) {
+  const int N = grid_.pixels();
+  luma_ratio_.resize(N);
+  const float g0 = static_cast<float>(1.0 / gain[0]), g1 = static_cast<float>(1.0 / gain[1]),
+              g2 = static_cast<float>(1.0 / gain[2]);
+  for (int i = 0; i < N; ++i)
+    luma_ratio_[i] = (rgb[3 * i] * g0 + rgb[3 * i + 1] * g1 + rgb[3 * i + 2] * g2) * inv_luma_[i];
+}
+
+double TactileFeatureExtractor::trackMarker(const Eigen::Vector2d& around, Eigen::Vector2d& centre) const {
   const int W = grid_.width_px, H = grid_.height_px;
   const double R = params_.marker_search_radius_mm / grid_.mm_per_px;
   const int u0 = std::max(0, static_cast<int>(std::floor(around.x() - R)));
   const int u1 = std::min(W - 1, static_cast<int>(std::ceil(around.x() + R)));
   const int v0 = std::max(0, static_cast<int>(std::floor(around.y() - R)));
   const int v1 = std::min(H - 1, static_cast<int>(std::ceil(around.y() + R)));
-  const float g0 = static_cast<float>(1.0 / gain[0]), g1 = static_cast<float>(1.0 / gain[1]),
-              g2 = static_cast<float>(1.0 / gain[2]);
   const float dark = static_cast<float>(params_.dark_ratio);
   double sw = 0, su = 0, sv = 0;
-  for (int v = v0; v <= v1; ++v)
+  for (int v = v0; v <= v1; ++v) {
+    const float* lr = &luma_ratio_[v * W];
+    float rw = 0, ru = 0;
     for (int u = u0; u <= u1; ++u) {
-      const int i = v * W + u;
-      const std::uint8_t* p = &rgb[3 * i];
-      // Dead pixels are exactly black: they would pull the centroid, and a real tracker masks them.
-      if (p[0] == 0 && p[1] == 0 && p[2] == 0) continue;
-      const float lr = (p[0] * g0 + p[1] * g1 + p[2] * g2) * inv_luma_[i];
-      const float w = dark - lr;
-      if (w <= 0) continue;
-      sw += w;
-      su += w * u;
-      sv += w * v;
+      // Dead pixels are exactly black (ratio 0): they would pull the centroid, and a real tracker
+      // masks them.
+      const float w = lr[u] > 0.f ? std::max(0.f, dark - lr[u]) : 0.f;
+      rw += w;
+      ru += w * static_cast<float>(u);
     }
+    sw += rw;
+    su += ru;
+    sv += static_cast<double>(rw) * v;
+  }
   if (sw > 0) centre = Eigen::Vector2d(su / sw, sv / sw);
   return sw;
 }
 
 void TactileFeatureExtractor::setReferenceFrame(const std::vector<std::uint8_t>& rgb) {
   TWIN_DEMAND(static_cast<int>(rgb.size()) == grid_.pixels() * 3, "reference frame size");
-  const Eigen::Vector3d gain = estimateGain(rgb);
+  computeLumaRatio(rgb, estimateGain(rgb));
   const auto design = markerRestPositionsPx(grid_, optics_);
   rest_px_ = design;
-  for (std::size_t m = 0; m < design.size(); ++m) rest_weight_[m] = trackMarker(rgb, gain, design[m], rest_px_[m]);
+  for (std::size_t m = 0; m < design.size(); ++m) rest_weight_[m] = trackMarker(design[m], rest_px_[m]);
 }
 
 void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag) {
@@ -103,7 +157,7 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
   const std::vector<std::uint8_t>& rgb = msg.rgb;
   const Eigen::Vector3d gain = estimateGain(rgb);
   diag.gain = gain;
-  const int B = 2, bw = W / B, bh = H / B, nb = bw * bh;
+  const int B = kBlock, bw = W / B, bh = H / B, nb = bw * bh;
   diag.block_px = B;
   diag.blocks_w = bw;
   diag.blocks_h = bh;
@@ -112,30 +166,36 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
   valid_.assign(nb, 0);
   const float ig[3] = {static_cast<float>(1.0 / gain[0]), static_cast<float>(1.0 / gain[1]), static_cast<float>(1.0 / gain[2])};
   const float dark = static_cast<float>(params_.dark_ratio);
-  const float gain0 = static_cast<float>(gain[0]), gain1 = static_cast<float>(gain[1]), gain2 = static_cast<float>(gain[2]);
 
   // One pass over the pixels, accumulated per 2 x 2 block. A block holding a dark pixel (marker,
   // dead pixel) is left out, and so are its 4 neighbours: a marker's anti-aliased rim is neither
   // marker nor gel, and would read as contact.
   dark_.assign(nb, 0);
+  // Per value, per pixel, then per block. The luma ratio is kept for the marker tracker.
+  const int Wb = bw * B, n3 = 3 * Wb;
+  row_.resize(static_cast<std::size_t>(n3) * 5 + 2 * Wb);
+  float *ig_row = row_.data(), *g_row = ig_row + n3, *qv = g_row + n3, *dv = qv + n3, *rq = dv + n3;
+  float *dpix = rq + n3;
+  for (int j = 0; j < n3; ++j) {
+    ig_row[j] = ig[j % 3];
+    g_row[j] = static_cast<float>(gain[j % 3]);
+  }
+  luma_ratio_.resize(grid_.pixels());
   for (int v = 0; v < bh * B; ++v) {
-    const int bv = v / B;
     const std::uint8_t* p = &rgb[3 * v * W];
     const float* b = &bg_[3 * v * W];
     const float* ib = &inv_bg_[3 * v * W];
     const float* il = &inv_luma_[v * W];
-    for (int u = 0; u < bw * B; ++u, p += 3, b += 3, ib += 3) {
-      const int k = bv * bw + (u >> 1);
-      const float r0 = p[0] * ig[0] * ib[0], r1 = p[1] * ig[1] * ib[1], r2 = p[2] * ig[2] * ib[2];
-      dark_[k] |= (p[0] * ig[0] + p[1] * ig[1] + p[2] * ig[2]) * il[u] < dark;
-      // The difference is in the camera's DN (background scaled by the gain, not the image divided
-      // by it): the threshold then stays a fixed multiple of the camera noise when the LEDs dim.
-      diff_[k] += std::abs(p[0] - gain0 * b[0]) + std::abs(p[1] - gain1 * b[1]) + std::abs(p[2] - gain2 * b[2]);
-      ratio_[3 * k] += r0;
-      ratio_[3 * k + 1] += r1;
-      ratio_[3 * k + 2] += r2;
-    }
+    float* lr = &luma_ratio_[v * W];
+    rowValues(p, ig_row, g_row, b, ib, qv, rq, dv, n3);
+    rowPixels(qv, dv, il, lr, dpix, Wb);
+    float* diff = &diff_[(v / B) * bw];
+    float* ratio = &ratio_[3 * (v / B) * bw];
+    std::uint8_t* dk = &dark_[(v / B) * bw];
+    rowBlocks(dpix, rq, lr, dark, diff, ratio, dk, bw);
   }
+  // Columns and rows outside the whole blocks are not in the pass; the tracker may still read them.
+  if (Wb < W || bh * B < H) computeLumaRatio(rgb, gain);
   for (int by = 0; by < bh; ++by)
     for (int bx = 0; bx < bw; ++bx) {
       const int k = by * bw + bx;
@@ -283,7 +343,7 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
   diag.markers_lost = 0;
   for (std::size_t m = 0; m < rest_px_.size(); ++m) {
     Eigen::Vector2d c = rest_px_[m];
-    const double w = trackMarker(rgb, gain, rest_px_[m], c);
+    const double w = trackMarker(rest_px_[m], c);
     const bool lost = !(w > 0.3 * rest_weight_[m]) || rest_weight_[m] <= 0;
     if (lost) {
       ++diag.markers_lost;

@@ -77,8 +77,9 @@ class TactileFeatureExtractor {
  private:
   Eigen::Vector3d estimateGain(const std::vector<std::uint8_t>& rgb);
   /// Dark-weighted centroid around `around`; returns the weight sum (0 = nothing found).
-  double trackMarker(const std::vector<std::uint8_t>& rgb, const Eigen::Vector3d& gain, const Eigen::Vector2d& around,
-                     Eigen::Vector2d& centre_px) const;
+  /// luma_ratio_ = per-pixel luma / (gain-scaled background luma), of the frame being processed.
+  void computeLumaRatio(const std::vector<std::uint8_t>& rgb, const Eigen::Vector3d& gain);
+  double trackMarker(const Eigen::Vector2d& around, Eigen::Vector2d& centre) const;
 
   TactileGrid grid_;
   TactileOptics optics_;
@@ -88,7 +89,7 @@ class TactileFeatureExtractor {
   std::vector<Eigen::Vector2d> rest_px_;
   std::vector<double> rest_weight_;
   // Scratch, sized once.
-  std::vector<float> samples_, diff_, ratio_;
+  std::vector<float> samples_, diff_, ratio_, row_, luma_ratio_;
   std::vector<int> valid_, holes_;
   std::vector<std::uint8_t> raw_, tmp_, dark_, seen_, filled_;
 };

@@ -109,28 +109,30 @@ PixelBox gaussianBlur(std::vector<float>& img, int W, int H, double sigma_px, co
   // image's own content), so a blur of a sub-rectangle equals the full-image blur inside it.
   const PixelBox src = out.grown(rr, W, H);
   if (static_cast<int>(scratch.size()) < W * H) scratch.resize(W * H);
-  // Horizontal pass over the rows that the vertical pass will read.
+  // Horizontal pass over the rows that the vertical pass will read. Each row segment is copied
+  // with its border replicated first, so the tap loops run without index clamping (and vectorise).
+  const int n_out = out.u1 - out.u0 + 1;
+  std::vector<float> padded(static_cast<std::size_t>(n_out) + 2 * rr);
+  float* pad = padded.data();
   for (int v = src.v0; v <= src.v1; ++v) {
     const float* row = img.data() + v * W;
-    float* dst = scratch.data() + v * W;
-    for (int u = out.u0; u <= out.u1; ++u) {
-      float acc = 0;
-      for (int j = -rr; j <= rr; ++j) {
-        const int uu = std::clamp(u + j, 0, W - 1);  // edge replication at the field border
-        acc += k[j + rr] * row[uu];
-      }
-      dst[u] = acc;
+    for (int t = 0; t < n_out + 2 * rr; ++t) pad[t] = row[std::clamp(out.u0 - rr + t, 0, W - 1)];
+    float* dst = scratch.data() + v * W + out.u0;
+    for (int t = 0; t < n_out; ++t) dst[t] = 0.f;
+    for (int j = 0; j <= 2 * rr; ++j) {
+      const float kj = k[j];
+      const float* in = pad + j;
+      for (int t = 0; t < n_out; ++t) dst[t] += kj * in[t];
     }
   }
+  // Vertical pass, row by row: each tap adds a whole scratch row segment (rows clamped to src).
   for (int v = out.v0; v <= out.v1; ++v) {
-    float* dst = img.data() + v * W;
-    for (int u = out.u0; u <= out.u1; ++u) {
-      float acc = 0;
-      for (int j = -rr; j <= rr; ++j) {
-        const int vv = std::clamp(v + j, src.v0, src.v1);
-        acc += k[j + rr] * scratch[vv * W + u];
-      }
-      dst[u] = acc;
+    float* dst = img.data() + v * W + out.u0;
+    for (int t = 0; t < n_out; ++t) dst[t] = 0.f;
+    for (int j = -rr; j <= rr; ++j) {
+      const float kj = k[j + rr];
+      const float* in = scratch.data() + std::clamp(v + j, src.v0, src.v1) * W + out.u0;
+      for (int t = 0; t < n_out; ++t) dst[t] += kj * in[t];
     }
   }
   return out;

@@ -5,8 +5,9 @@
 
 namespace twin {
 namespace {
-double ipow(double x, int n) {
-  double r = 1.0;
+template <typename T>
+T ipow(T x, int n) {
+  T r = 1;
   for (; n > 0; n >>= 1, x *= x)
     if (n & 1) r *= x;
   return r;
@@ -50,15 +51,22 @@ std::vector<Eigen::Vector2d> markerRestPositionsPx(const TactileGrid& grid, cons
   return p;
 }
 
+PixelBox markerStampBox(const TactileGrid& grid, const TactileOptics& o, double u_px, double v_px) {
+  const double r = o.marker_radius_mm / grid.mm_per_px;
+  PixelBox b;
+  b.u0 = std::max(0, static_cast<int>(std::floor(u_px - r - 1)));
+  b.u1 = std::min(grid.width_px - 1, static_cast<int>(std::ceil(u_px + r + 1)));
+  b.v0 = std::max(0, static_cast<int>(std::floor(v_px - r - 1)));
+  b.v1 = std::min(grid.height_px - 1, static_cast<int>(std::ceil(v_px + r + 1)));
+  return b;
+}
+
 void stampMarker(const TactileGrid& grid, const TactileOptics& o, double u_px, double v_px,
                  std::vector<float>& mf) {
   const double r = o.marker_radius_mm / grid.mm_per_px;
-  const int u0 = std::max(0, static_cast<int>(std::floor(u_px - r - 1)));
-  const int u1 = std::min(grid.width_px - 1, static_cast<int>(std::ceil(u_px + r + 1)));
-  const int v0 = std::max(0, static_cast<int>(std::floor(v_px - r - 1)));
-  const int v1 = std::min(grid.height_px - 1, static_cast<int>(std::ceil(v_px + r + 1)));
-  for (int v = v0; v <= v1; ++v)
-    for (int u = u0; u <= u1; ++u) {
+  const PixelBox b = markerStampBox(grid, o, u_px, v_px);
+  for (int v = b.v0; v <= b.v1; ++v)
+    for (int u = b.u0; u <= b.u1; ++u) {
       const double dist = std::hypot(u - u_px, v - v_px);
       const double cover = std::clamp(r + 0.5 - dist, 0.0, 1.0);  // one-pixel anti-aliased rim
       if (cover > 0) mf[v * grid.width_px + u] *= static_cast<float>(1.0 - o.marker_darkness * cover);
@@ -66,21 +74,22 @@ void stampMarker(const TactileGrid& grid, const TactileOptics& o, double u_px, d
 }
 
 Eigen::Vector3f shadingRatio(const TactileOptics& o, const Eigen::Matrix3d& L, float hx, float hy, float d) {
+  // Single precision: the result becomes an 8-bit image value, and this runs per deformed pixel.
   // Normal of the coating as the camera sees it: the surface rises toward the camera by h.
-  const double inv = 1.0 / std::sqrt(1.0 + double(hx) * hx + double(hy) * hy);
-  const Eigen::Vector3d n(-hx * inv, -hy * inv, inv);
-  const double s = L(0, 2);
-  const double spec0 = o.specular * ipow(std::max(0.0, s), o.shininess);
-  const double flat = o.ambient + o.diffuse * s + spec0;
-  const double r0 = o.light_distance_mm;
-  const double att = (r0 * r0) / ((r0 - d) * (r0 - d));
+  const float inv = 1.f / std::sqrt(1.f + hx * hx + hy * hy);
+  const float nx = -hx * inv, ny = -hy * inv, nz = inv;
+  const float s = static_cast<float>(L(0, 2));
+  const float ka = static_cast<float>(o.ambient), kd = static_cast<float>(o.diffuse), ks = static_cast<float>(o.specular);
+  const float flat = ka + kd * s + ks * static_cast<float>(ipow(std::max(0.0, L(0, 2)), o.shininess));
+  const float r0 = static_cast<float>(o.light_distance_mm);
+  const float att = (r0 * r0) / ((r0 - d) * (r0 - d)) / flat;
   Eigen::Vector3f out;
   for (int c = 0; c < 3; ++c) {
-    const Eigen::Vector3d l = L.row(c).transpose();
-    const double nl = n.dot(l);
-    const double rv = 2.0 * nl * n.z() - l.z();  // reflection of l about n, dotted with the view (0, 0, 1)
-    const double spec = o.specular * ipow(std::max(0.0, rv), o.shininess);
-    out[c] = static_cast<float>(att * (o.ambient + o.diffuse * std::max(0.0, nl) + spec) / flat);
+    const float lx = static_cast<float>(L(c, 0)), ly = static_cast<float>(L(c, 1)), lz = static_cast<float>(L(c, 2));
+    const float nl = nx * lx + ny * ly + nz * lz;
+    const float rv = 2.f * nl * nz - lz;  // reflection of l about n, dotted with the view (0, 0, 1)
+    const float spec = rv > 0.f ? ks * ipow(rv, o.shininess) : 0.f;
+    out[c] = att * (ka + kd * std::max(0.f, nl) + spec);
   }
   return out;
 }

@@ -45,6 +45,9 @@ std::vector<float> makeTactileBackground(const TactileGrid& grid, const TactileO
 /// Rest positions (u, v) in pixels of the printed marker grid: rows x cols at cell centres.
 std::vector<Eigen::Vector2d> markerRestPositionsPx(const TactileGrid& grid, const TactileOptics& o);
 
+/// The pixels that stampMarker at (u, v) may change (clipped to the grid; empty when off it).
+PixelBox markerStampBox(const TactileGrid& grid, const TactileOptics& o, double u_px, double v_px);
+
 /// Multiplies marker_factor (grid.pixels(), 1 = no marker) by an anti-aliased dark dot at (u, v).
 void stampMarker(const TactileGrid& grid, const TactileOptics& o, double u_px, double v_px,
                  std::vector<float>& marker_factor);
@@ -53,28 +56,5 @@ void stampMarker(const TactileGrid& grid, const TactileOptics& o, double u_px, d
 Eigen::Vector3f shadingRatio(const TactileOptics& o, const Eigen::Matrix3d& lights, float dh_dx, float dh_dy,
                              float depth_mm);
 
-/// Fast Gaussian-like noise for whole images: a splitmix64 stream seeded once per frame from the
-/// sensor's twin::Rng; each sample is a sum of four uniform bytes (Irwin-Hall, n = 4), scaled to
-/// unit variance; tails end at +-3.46 sigma, which 8-bit quantisation would hide anyway.
-class ImageNoise {
- public:
-  explicit ImageNoise(std::uint64_t seed) : state_(seed) {}
-  /// Two unit-variance samples per call.
-  void next2(float& a, float& b) {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    z ^= z >> 31;
-    const auto byteSum = [](std::uint64_t w) {
-      return static_cast<float>((w & 0xff) + ((w >> 8) & 0xff) + ((w >> 16) & 0xff) + ((w >> 24) & 0xff));
-    };
-    constexpr float kMean = 510.f, kInvStd = 1.f / 147.80054f;  // 4 * 127.5, sqrt(4 * (256^2 - 1) / 12)
-    a = (byteSum(z) - kMean) * kInvStd;
-    b = (byteSum(z >> 32) - kMean) * kInvStd;
-  }
-
- private:
-  std::uint64_t state_;
-};
 
 }  // namespace twin

@@ -171,6 +171,18 @@ TEST(GelSight, SlidingMovesInContactMarkersInTheDirectionOfSlip) {
   EXPECT_LT(far * pad.params().grid.mm_per_px, 0.1);
 }
 
+TEST(GelSight, MarkersReturnToRestWhenTheContactEnds) {
+  // The marker dots are redrawn only where markers moved: after a sheared press the untouched
+  // frame must be the same image as a pad that was never touched (same seed, same frame count).
+  GelSightModel touched(GelSightParams{}, Rng(23)), untouched(GelSightParams{}, Rng(23));
+  touched.sense(0, withShear(flatPunch(4.0, 3.0, 0.6), 0.25, -0.15));
+  untouched.sense(0, TactileContactInput{});
+  const TactileMsg a = touched.sense(33'000, TactileContactInput{});
+  const TactileMsg b = untouched.sense(33'000, TactileContactInput{});
+  EXPECT_EQ(a.rgb, b.rgb);
+  EXPECT_FALSE(a.in_contact);
+}
+
 TEST(GelSight, VelocityInputIntegratesShearFromContactStart) {
   GelSightModel pad(GelSightParams{}, Rng(22));
   TactileContactInput c = flatPunch(4.0, 3.0, 0.6);

@@ -1,0 +1,11 @@
+#pragma once
+// TWIN_VECTOR_CLONES before a hot per-pixel function compiles it twice, for AVX2 and for the
+// x86-64 baseline (SSE2), and picks the clone once at load time from the CPU it runs on (GCC's
+// function multi-versioning). Both clones give bit-identical results, so traces do not depend on
+// the CPU: each output value is computed on its own with the same operations in the same order, and
+// the avx2 target brings no fused multiply-add. Elsewhere (other compilers or CPUs) it is empty.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define TWIN_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define TWIN_VECTOR_CLONES
+#endif
