@@ -1,6 +1,7 @@
 #include "sensors/png_writer.h"
 
 #include <png.h>
+#include <zlib.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -46,6 +47,10 @@ bool encodePng(std::FILE* f, int width, int height, int bit_depth, int colour_ty
   png_init_io(png, f);
   // Depth dumps compress well and are written often: favour speed (level 1 is ~5x faster than 6).
   png_set_compression_level(png, 1);
+  // One row filter (Sub: the left neighbour predicts) instead of libpng's default of trying all five
+  // per row and keeping the smallest: that search cost as much as the compression itself.
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_set_compression_strategy(png, Z_HUFFMAN_ONLY);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bit_depth, colour_type,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);

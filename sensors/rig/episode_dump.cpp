@@ -44,7 +44,7 @@ void EpisodeDump::onWrench(const WrenchMsg& m, TimeUs delivered_us) {
 void EpisodeDump::onTactile(const TactileMsg& m, TimeUs delivered_us) {
   const int f = m.finger == 0 ? 0 : 1;
   const std::string name = std::string(f == 0 ? "left_" : "right_") + stamp(tactile_frames_[f]++, m.capture_us) + ".png";
-  sensors::writePngRgb8(dir_ + "/tactile/" + name, m.width_px, m.height_px, m.rgb);
+  png_.writeRgb8(dir_ + "/tactile/" + name, m.width_px, m.height_px, m.rgb);
   char line[320];
   std::snprintf(line, sizeof line, "%.4f,%.4f,%d,%d,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g\n", toSeconds(m.capture_us),
                 toSeconds(delivered_us), f, m.in_contact ? 1 : 0, m.contact_area_mm2, m.contact_centroid_mm.x(),
@@ -60,8 +60,8 @@ void EpisodeDump::onTactile(const TactileMsg& m, TimeUs delivered_us) {
 void EpisodeDump::onCameraFrame(const CameraFrameMsg& m, TimeUs) {
   const std::string s = stamp(camera_frames_++, m.capture_us);
   const int w = m.intrinsics.width_px, h = m.intrinsics.height_px;
-  sensors::writePngRgb8(dir_ + "/camera/rgb_" + s + ".png", w, h, m.rgb);
-  sensors::writePngGrey16(dir_ + "/camera/depth_" + s + ".png", w, h, m.depth_mm);
+  png_.writeRgb8(dir_ + "/camera/rgb_" + s + ".png", w, h, m.rgb);
+  png_.writeGrey16(dir_ + "/camera/depth_" + s + ".png", w, h, m.depth_mm);
   // Keep the frames nearest to evenly spaced times for the contact sheet, and one depth view.
   const double t = toSeconds(m.capture_us);
   const double next = duration_s_ * static_cast<double>(sheet_rgb_.size()) / (kSheetFrames - 1);
@@ -70,6 +70,7 @@ void EpisodeDump::onCameraFrame(const CameraFrameMsg& m, TimeUs) {
 }
 
 std::string EpisodeDump::finish() {
+  png_.finish();
   ft_csv_.flush();
   tactile_csv_.flush();
   std::vector<sensors::RgbImage> tiles = sheet_rgb_;

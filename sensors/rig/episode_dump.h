@@ -2,11 +2,13 @@
 // Image dumps of an episode, as delivered to the controller: the camera's RGB (8-bit PNG) and
 // depth (16-bit PNG, millimetres), both tactile images (PNG), the F/T stream and the tactile
 // pipeline's derived signals (CSV), each named by frame index and capture time; and at the end
-// one contact sheet (PNG) of the episode.
+// one contact sheet (PNG) of the episode. The PNGs are compressed on a worker thread
+// (sensors/background_png_writer.h), so the dump costs the simulation thread little more than a copy.
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include "sensors/background_png_writer.h"
 #include "sensors/png_writer.h"
 #include "sensors/rig/sensor_rig.h"
 
@@ -19,7 +21,8 @@ class EpisodeDump : public MessageSink {
   void onWrench(const WrenchMsg& msg, TimeUs delivered_us) override;
   void onTactile(const TactileMsg& msg, TimeUs delivered_us) override;
   void onCameraFrame(const CameraFrameMsg& msg, TimeUs delivered_us) override;
-  /// Writes the contact sheet; returns its path.
+  /// Waits for every image to be written (throws the first write error), writes the contact sheet;
+  /// returns its path.
   std::string finish();
   int cameraFrames() const { return camera_frames_; }
   int tactileFrames() const { return tactile_frames_[0] + tactile_frames_[1]; }
@@ -27,6 +30,7 @@ class EpisodeDump : public MessageSink {
  private:
   std::string dir_;
   double duration_s_;
+  sensors::BackgroundPngWriter png_;
   std::ofstream ft_csv_, tactile_csv_;
   int camera_frames_ = 0;
   int tactile_frames_[2] = {0, 0};
