@@ -1,4 +1,5 @@
 #include "apps/bench_command.h"
+#include "apps/bench_sensor_cost.h"
 
 #include <cfloat>
 #include <cstdio>
@@ -18,6 +19,7 @@ namespace {
 struct BenchOptions {
   int max_nodes = 1000;
   bool skip_grasp = false;
+  int sensor_repeats = 0;  // > 0: also measure the sensors' cost on the scenario, this many times
   std::string scenario = std::string(TWIN_ASSETS_DIR) + "/scenarios/default_grasp.yaml";
 };
 
@@ -84,11 +86,15 @@ void addBenchCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("bench", "Measure physics step cost and the default grasp's real-time factor (one core)");
   cmd->add_option("--max-nodes", o->max_nodes, "Largest soft body in the step-cost sweep")->capture_default_str();
   cmd->add_flag("--skip-grasp", o->skip_grasp, "Only the step-cost sweep");
+  cmd->add_option("--sensors", o->sensor_repeats,
+                  "Also measure what the emulated sensors (and --dump) add to the scenario's wall time; N runs each")
+      ->check(CLI::Range(1, 20));
   cmd->add_option("--scenario", o->scenario, "Scenario whose real-time factor is measured")->capture_default_str();
   cmd->callback([o]() {
     std::printf("# twin bench (Bullet %s, one thread)\n\n", bulletVersionString().c_str());
     benchStepCost(*o);
     if (!o->skip_grasp) benchGrasp(*o);
+    if (o->sensor_repeats > 0) benchSensorCost(o->scenario, o->sensor_repeats);
   });
 }
 
