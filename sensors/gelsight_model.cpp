@@ -38,6 +38,7 @@ GelSightModel::GelSightModel(const GelSightParams& params, const Rng& rng, int f
       finger_(finger),
       bg_(makeTactileBackground(params.grid, params.optics)),
       lights_(tactileLightDirections(params.optics)),
+      shader_(params.optics, lights_),
       marker_rest_px_(markerRestPositionsPx(params.grid, params.optics)),
       features_(params.grid, params.optics, bg_, resolvedPipeline(params)) {
   const TactileGrid& g = params.grid;
@@ -224,18 +225,22 @@ void GelSightModel::renderImage(std::vector<std::uint8_t>& rgb, bool with_noise)
   if (!sb.empty()) {
     const float inv2s = static_cast<float>(0.5 / g.mm_per_px);
     const std::vector<float>& h = truth_.gel_depth_mm;
-    for (int v = sb.v0; v <= sb.v1; ++v)
-      for (int u = sb.u0; u <= sb.u1; ++u) {
-        const int i = v * W + u;
-        const float hl = h[v * W + std::max(u - 1, 0)], hr = h[v * W + std::min(u + 1, W - 1)];
-        const float hd = h[std::min(v + 1, H - 1) * W + u], hu = h[std::max(v - 1, 0) * W + u];
-        if (h[i] == 0.f && hl == 0.f && hr == 0.f && hd == 0.f && hu == 0.f) continue;
-        // x grows with u; y grows with -v.
-        const Eigen::Vector3f sh = shadingRatio(o, lights_, (hr - hl) * inv2s, (hu - hd) * inv2s, h[i]);
-        const float sens = sensitivity_.empty() ? 1.f : sensitivity_[i];
-        float* out = &shade_[3 * ((v - sb.v0) * sbw + (u - sb.u0))];
-        for (int c = 0; c < 3; ++c) out[c] = 1.f + sens * (sh[c] - 1.f);
+    shade_row_.resize(static_cast<std::size_t>(sbw) * 4);
+    float *gx = shade_row_.data(), *gy = gx + sbw, *dep = gy + sbw, *nbh = dep + sbw;
+    for (int v = sb.v0; v <= sb.v1; ++v) {
+      const float* hc = &h[v * W];
+      const float* hu = &h[std::max(v - 1, 0) * W];
+      const float* hd = &h[std::min(v + 1, H - 1) * W];
+      for (int u = sb.u0, k = 0; u <= sb.u1; ++u, ++k) {
+        const float hl = hc[std::max(u - 1, 0)], hr = hc[std::min(u + 1, W - 1)];
+        gx[k] = (hr - hl) * inv2s;  // x grows with u; y grows with -v
+        gy[k] = (hu[u] - hd[u]) * inv2s;
+        dep[k] = hc[u];
+        nbh[k] = hc[u] + hl + hr + hu[u] + hd[u];  // depths are >= 0: zero iff all five are
       }
+      shader_.shadeRow(gx, gy, dep, nbh, sensitivity_.empty() ? nullptr : &sensitivity_[v * W + sb.u0], sbw,
+                       &shade_[3 * (v - sb.v0) * sbw]);
+    }
   }
   const float led[3] = {static_cast<float>(dg.led_intensity[0]), static_cast<float>(dg.led_intensity[1]),
                         static_cast<float>(dg.led_intensity[2])};

@@ -112,6 +112,7 @@ class GelSightModel {
   int finger_;
   std::vector<float> bg_;
   Eigen::Matrix3d lights_;
+  TactileShader shader_;
   std::vector<Eigen::Vector2d> marker_rest_px_;
   std::vector<float> sensitivity_;  // per pixel, empty = uniform gel_sensitivity
   std::vector<int> dead_pixels_;
@@ -125,7 +126,7 @@ class GelSightModel {
   Eigen::Vector2d shift_mm_ = Eigen::Vector2d::Zero();
   double angle_rad_ = 0;
   // Scratch.
-  std::vector<float> shear_x_, shear_y_, scratch_, image_f_, shade_, plane_;
+  std::vector<float> shear_x_, shear_y_, scratch_, image_f_, shade_, shade_row_, plane_;
   PixelBox gel_box_;
   // Marker factor of the current frame, kept incrementally: most markers sit at rest in most
   // frames, so only the boxes of moved markers are re-stamped (and restored the frame after).

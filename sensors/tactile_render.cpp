@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.h"
+#include "sensors/vector_clones.h"
+
 namespace twin {
 namespace {
 template <typename T>
@@ -92,6 +95,88 @@ Eigen::Vector3f shadingRatio(const TactileOptics& o, const Eigen::Matrix3d& L, f
     out[c] = att * (ka + kd * std::max(0.f, nl) + spec);
   }
   return out;
+}
+
+}  // namespace twin
+
+namespace twin {
+namespace {
+
+// One row of shading; free-standing with restrict-qualified pointers, planar outputs and no
+// branches so that it vectorises. rv^shininess by repeated squaring over kPowBits bits, each bit's
+// factor selected arithmetically (bit[b] is 0 or 1); max(x, 0) as (x + |x|) / 2, which is exact.
+constexpr int kPowBits = 10;  // shininess <= 1000 (the config's limit) < 2^10
+
+struct ShaderConstants {
+  float lx[3], ly[3], lz[3];
+  float ka, kd, ks, r0, inv_flat;
+  float bit[kPowBits];
+};
+
+TWIN_VECTOR_CLONES
+void shadePixels(const ShaderConstants k, const float* __restrict gx, const float* __restrict gy,
+                 const float* __restrict depth, const float* __restrict nbh, const float* __restrict sens, int n,
+                 float* __restrict out_r, float* __restrict out_g, float* __restrict out_b) {
+  for (int i = 0; i < n; ++i) {
+    const float inv = 1.f / std::sqrt(1.f + gx[i] * gx[i] + gy[i] * gy[i]);
+    const float nx = -gx[i] * inv, ny = -gy[i] * inv, nz = inv;
+    const float dr = k.r0 - depth[i];
+    const float att = (k.r0 * k.r0) / (dr * dr) * k.inv_flat;
+    // Untouched pixels get exactly 1: the ratio is finite there, and 0 x finite = 0.
+    const float weight = (nbh[i] != 0.f ? 1.f : 0.f) * sens[i];
+    float res[3];
+#pragma GCC unroll 3
+    for (int c = 0; c < 3; ++c) {
+      const float nl = nx * k.lx[c] + ny * k.ly[c] + nz * k.lz[c];
+      const float rv = 2.f * nl * nz - k.lz[c];  // reflection of l about n, dotted with the view (0, 0, 1)
+      float x = 0.5f * (rv + std::fabs(rv)), p = 1.f;
+#pragma GCC unroll 10
+      for (int b = 0; b < kPowBits; ++b) {
+        p *= 1.f + k.bit[b] * (x - 1.f);
+        x *= x;
+      }
+      const float ratio = att * (k.ka + k.kd * 0.5f * (nl + std::fabs(nl)) + k.ks * p);
+      res[c] = 1.f + weight * (ratio - 1.f);
+    }
+    out_r[i] = res[0];
+    out_g[i] = res[1];
+    out_b[i] = res[2];
+  }
+}
+
+}  // namespace
+
+TactileShader::TactileShader(const TactileOptics& o, const Eigen::Matrix3d& L)
+    : ambient_(static_cast<float>(o.ambient)),
+      diffuse_(static_cast<float>(o.diffuse)),
+      specular_(static_cast<float>(o.specular)),
+      r0_(static_cast<float>(o.light_distance_mm)),
+      shininess_(o.shininess) {
+  TWIN_DEMAND(o.shininess >= 1 && o.shininess < (1 << kPowBits), "tactile shininess must be in [1, 1023]");
+  for (int c = 0; c < 3; ++c) {
+    lx_[c] = static_cast<float>(L(c, 0));
+    ly_[c] = static_cast<float>(L(c, 1));
+    lz_[c] = static_cast<float>(L(c, 2));
+  }
+  const float flat = ambient_ + diffuse_ * lz_[0] + specular_ * ipow(std::max(0.f, lz_[0]), shininess_);
+  inv_flat_ = 1.f / flat;
+}
+
+void TactileShader::shadeRow(const float* slope_x, const float* slope_y, const float* depth_mm,
+                             const float* neighbourhood, const float* sensitivity, int n, float* out) const {
+  ShaderConstants k{};
+  for (int c = 0; c < 3; ++c) k.lx[c] = lx_[c], k.ly[c] = ly_[c], k.lz[c] = lz_[c];
+  k.ka = ambient_, k.kd = diffuse_, k.ks = specular_, k.r0 = r0_, k.inv_flat = inv_flat_;
+  for (int b = 0; b < kPowBits; ++b) k.bit[b] = static_cast<float>((shininess_ >> b) & 1);
+  if (!sensitivity && static_cast<int>(ones_.size()) < n) ones_.assign(n, 1.f);
+  planes_.resize(static_cast<std::size_t>(n) * 3);
+  float *r = planes_.data(), *g = r + n, *b = g + n;
+  shadePixels(k, slope_x, slope_y, depth_mm, neighbourhood, sensitivity ? sensitivity : ones_.data(), n, r, g, b);
+  for (int i = 0; i < n; ++i) {
+    out[3 * i] = r[i];
+    out[3 * i + 1] = g[i];
+    out[3 * i + 2] = b[i];
+  }
 }
 
 }  // namespace twin

@@ -53,8 +53,27 @@ void stampMarker(const TactileGrid& grid, const TactileOptics& o, double u_px, d
                  std::vector<float>& marker_factor);
 
 /// Shading ratios S_c / S_c(flat, 0) of one pixel, given the height map slopes (mm/mm) and depth.
+/// The scalar reference of TactileShader::shadeRow.
 Eigen::Vector3f shadingRatio(const TactileOptics& o, const Eigen::Matrix3d& lights, float dh_dx, float dh_dy,
                              float depth_mm);
+
+/// The same shading for a row of pixels at a time, written for the vectoriser (the contact's pixels
+/// are the tactile frame's most expensive ones), with the optics' constants computed once.
+class TactileShader {
+ public:
+  TactileShader(const TactileOptics& o, const Eigen::Matrix3d& lights);
+  /// out (3 n values) = 1 + sensitivity * (S_c / S_c(flat, 0) - 1) per pixel, exactly 1 where
+  /// neighbourhood[i] == 0 (the pixel and its 4 neighbours untouched). sensitivity may be null (1).
+  void shadeRow(const float* slope_x, const float* slope_y, const float* depth_mm, const float* neighbourhood,
+                const float* sensitivity, int n, float* out) const;
+
+ private:
+  float lx_[3], ly_[3], lz_[3];
+  float ambient_, diffuse_, specular_, r0_, inv_flat_;
+  int shininess_;
+  mutable std::vector<float> ones_;    // the sensitivity of a uniform gel
+  mutable std::vector<float> planes_;  // one row's ratios, per channel
+};
 
 
 }  // namespace twin

@@ -42,9 +42,26 @@ void SensorRig::afterStep(const GraspScene& scene, TimeUs now_us) {
   if (isDue(now_us, t.ft_period_us, t.ft_phase_us)) ft_line_.push(ft_.sample(now_us, w.force_S_N, w.torque_S_Nm), now_us);
   if (isDue(now_us, t.tactile_period_us, t.tactile_phase_us))
     for (int f = 0; f < 2; ++f) tactile_line_.push(pads_[f]->sense(now_us, pad_inputs_[f]->build(scene)), now_us);
-  if (camera_ && isDue(now_us, t.camera_period_us, t.camera_phase_us))
-    camera_line_.push(camera_->capture(render_->update(scene), now_us, camera_rng_), now_us);
+  if (camera_) {
+    // A frame is rendered while physics goes on (llvmpipe's threads or the GPU work beside this
+    // one) and read back when it is due for delivery, or before the next frame starts.
+    const bool due = isDue(now_us, t.camera_period_us, t.camera_phase_us);
+    if (camera_pending_ && (due || now_us >= camera_capture_us_ + t.camera_latency_us)) finishCameraFrame();
+    if (due) {
+      camera_->beginCapture(render_->update(scene), now_us);
+      camera_pending_ = true;
+      camera_capture_us_ = now_us;
+      if (t.camera_latency_us == 0) finishCameraFrame();
+    }
+  }
   deliver(now_us);
+}
+
+void SensorRig::finishCameraFrame() {
+  CameraFrameMsg msg;
+  camera_->finishCapture(camera_rng_, msg);
+  camera_pending_ = false;
+  camera_line_.push(std::move(msg), camera_capture_us_);
 }
 
 void SensorRig::deliver(TimeUs now_us) {
@@ -53,6 +70,8 @@ void SensorRig::deliver(TimeUs now_us) {
   camera_line_.popDue(now_us, [&](CameraFrameMsg&& m, TimeUs) { sink_.onCameraFrame(m, now_us); });
 }
 
-void SensorRig::finish(const GraspScene&) {}
+void SensorRig::finish(const GraspScene&) {
+  if (camera_pending_) finishCameraFrame();  // its delivery time lies past the episode's end
+}
 
 }  // namespace twin

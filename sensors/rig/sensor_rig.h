@@ -1,6 +1,8 @@
 #pragma once
 // The emulated sensors attached to a grasp scene: each samples the physics state when its period
-// is due (tick step 1 of docs/physics.md), pushes the stamped measurement into its delay line, and
+// is due (tick step 1 of docs/physics.md), pushes the stamped measurement into its delay line (a
+// camera frame once it has been read back, at the latest at its delivery time: rendering overlaps
+// the physics steps in between; the frame shows the scene at its capture time either way), and
 // delivered messages (capture + latency <= now) go to a sink: the controller's inbox, or a dump.
 #include <memory>
 #include <optional>
@@ -51,6 +53,7 @@ class SensorRig : public StepListener {
 
  private:
   void deliver(TimeUs now_us);
+  void finishCameraFrame();
   SensorRigSettings settings_;
   MessageSink& sink_;
   Rng camera_rng_;
@@ -64,6 +67,8 @@ class SensorRig : public StepListener {
   DelayLine<TactileMsg> tactile_line_;
   DelayLine<CameraFrameMsg> camera_line_;
   std::string renderer_name_;
+  bool camera_pending_ = false;  // a frame submitted and not yet read back
+  TimeUs camera_capture_us_ = 0;
 };
 
 }  // namespace twin
