@@ -129,6 +129,11 @@ void applyMallocTrimFix() {
     // 512 MiB: larger than anything llvmpipe frees per frame at camera resolutions, so freed
     // tiles and scene bins stay mapped and are reused instead of being returned and re-faulted.
     mallopt(M_TRIM_THRESHOLD, 512 << 20);
+    // Setting the trim threshold turns off glibc's adaptive mmap threshold, which would otherwise
+    // have learned to serve the sensors' per-frame image buffers (0.2-1 MB each) from the heap.
+    // Left at 128 KiB, every camera and tactile frame mmaps, page-faults and unmaps its buffers:
+    // perf put that at 3.5 % of the default grasp's samples. 32 MiB is the adaptive ceiling.
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
   });
 }
 

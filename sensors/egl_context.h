@@ -21,7 +21,8 @@ struct EglContextOptions {
   /// environment variable TWIN_EGL_PLATFORM overrides this, so a run can be forced onto llvmpipe.
   std::string platform = "auto";
   /// Keep freed heap memory instead of trimming it (mallopt M_TRIM_THRESHOLD, process-wide): llvmpipe
-  /// frees and re-faults its per-frame buffers, which costs up to ~10 ms a frame at glibc's default.
+  /// frees and re-faults its per-frame buffers, which costs up to ~10 ms a frame at glibc's default;
+  /// and serve image-sized buffers from the heap (M_MMAP_THRESHOLD 32 MiB), not fresh mappings.
   bool malloc_trim_fix = true;
 };
 
@@ -55,8 +56,8 @@ class EglContext {
   std::string platform_, renderer_, version_, gl_extensions_, fallback_reason_;
 };
 
-/// Applies mallopt(M_TRIM_THRESHOLD, 512 MiB) once per process (unless GLIBC_TUNABLES already sets
-/// a trim threshold). Called by EglContext::create before eglInitialize; exposed for tools.
+/// Applies mallopt(M_TRIM_THRESHOLD, 512 MiB) and mallopt(M_MMAP_THRESHOLD, 32 MiB) once per
+/// process (unless GLIBC_TUNABLES already sets a trim threshold). Called by EglContext::create before eglInitialize; exposed for tools.
 void applyMallocTrimFix();
 
 }  // namespace twin::sensors

@@ -40,8 +40,17 @@ void SensorRig::afterStep(const GraspScene& scene, TimeUs now_us) {
   // and sampled when the F/T period is due.
   const FlangeWrench w = wrench_->measure(scene, now_us);
   if (isDue(now_us, t.ft_period_us, t.ft_phase_us)) ft_line_.push(ft_.sample(now_us, w.force_S_N, w.torque_S_Nm), now_us);
-  if (isDue(now_us, t.tactile_period_us, t.tactile_phase_us))
-    for (int f = 0; f < 2; ++f) tactile_line_.push(pads_[f]->sense(now_us, pad_inputs_[f]->build(scene)), now_us);
+  if (isDue(now_us, t.tactile_period_us, t.tactile_phase_us)) {
+    // The contact is sampled now; the GelSight images are made on the worker meanwhile.
+    pending_tactile_.emplace_back();
+    PendingTactile* p = &pending_tactile_.back();  // deque elements keep their address
+    p->capture_us = now_us;
+    for (int f = 0; f < 2; ++f) p->input[f] = pad_inputs_[f]->build(scene);
+    p->ticket = worker_.submit([this, p] {
+      for (int f = 0; f < 2; ++f) p->msg[f] = pads_[f]->sense(p->capture_us, p->input[f]);
+    });
+  }
+  collectTactile(now_us, false);
   if (camera_) {
     // A frame is rendered while physics goes on (llvmpipe's threads or the GPU work beside this
     // one) and read back when it is due for delivery, or before the next frame starts.
@@ -55,6 +64,16 @@ void SensorRig::afterStep(const GraspScene& scene, TimeUs now_us) {
     }
   }
   deliver(now_us);
+}
+
+void SensorRig::collectTactile(TimeUs now_us, bool all) {
+  const TimeUs latency = settings_.timing.tactile_latency_us;
+  while (!pending_tactile_.empty() && (all || now_us >= pending_tactile_.front().capture_us + latency)) {
+    PendingTactile& p = pending_tactile_.front();
+    worker_.wait(p.ticket);
+    for (int f = 0; f < 2; ++f) tactile_line_.push(std::move(p.msg[f]), p.capture_us);
+    pending_tactile_.pop_front();
+  }
 }
 
 void SensorRig::finishCameraFrame() {
@@ -71,7 +90,9 @@ void SensorRig::deliver(TimeUs now_us) {
 }
 
 void SensorRig::finish(const GraspScene&) {
-  if (camera_pending_) finishCameraFrame();  // its delivery time lies past the episode's end
+  // Measurements whose delivery time lies past the episode's end.
+  collectTactile(0, true);
+  if (camera_pending_) finishCameraFrame();
 }
 
 }  // namespace twin

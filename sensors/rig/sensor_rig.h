@@ -4,6 +4,7 @@
 // camera frame once it has been read back, at the latest at its delivery time: rendering overlaps
 // the physics steps in between; the frame shows the scene at its capture time either way), and
 // delivered messages (capture + latency <= now) go to a sink: the controller's inbox, or a dump.
+#include <deque>
 #include <memory>
 #include <optional>
 
@@ -14,6 +15,7 @@
 #include "sensors/ft_sensor_model.h"
 #include "sensors/gelsight_model.h"
 #include "sensors/rgbd_camera.h"
+#include "sensors/rig/ordered_worker.h"
 #include "sensors/rig/pad_contact_input.h"
 #include "sensors/rig/scene_render.h"
 #include "sensors/rig/scene_wrench.h"
@@ -54,6 +56,8 @@ class SensorRig : public StepListener {
  private:
   void deliver(TimeUs now_us);
   void finishCameraFrame();
+  /// Moves finished tactile frames that are due (or all of them) into the delay line, in order.
+  void collectTactile(TimeUs now_us, bool all);
   SensorRigSettings settings_;
   MessageSink& sink_;
   Rng camera_rng_;
@@ -69,6 +73,15 @@ class SensorRig : public StepListener {
   std::string renderer_name_;
   bool camera_pending_ = false;  // a frame submitted and not yet read back
   TimeUs camera_capture_us_ = 0;
+  // Tactile frames sampled and handed to the worker, oldest first.
+  struct PendingTactile {
+    TimeUs capture_us = 0;
+    TactileContactInput input[2];
+    TactileMsg msg[2];
+    OrderedWorker::Ticket ticket = 0;
+  };
+  std::deque<PendingTactile> pending_tactile_;
+  OrderedWorker worker_;  // last: destroyed (joined) first, while what its jobs use still exists
 };
 
 }  // namespace twin
