@@ -21,6 +21,9 @@ void GripperDriver::close(double force_N, double max_speed_m_s) {
     for (int f = 0; f < 2; ++f) {
       finger_[f].target_m = q[f];
       finger_[f].filtered_force_N = 0;
+      finger_[f].approach_until_contact = true;
+      finger_[f].in_contact = false;
+      finger_[f].approach_elapsed_s = 0;
     }
   }
   closing_ = true;

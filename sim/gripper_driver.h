@@ -1,6 +1,7 @@
 #pragma once
-// The gripper's firmware: each finger closes at a limited speed until its motor force reaches the
-// commanded grip force, then regulates it (sim/force_admittance.h); opening drives both fingers to
+// The gripper's firmware: each finger closes at its full speed until its motor force reaches half
+// the commanded grip force (object detected), then regulates the force (sim/force_admittance.h,
+// approach_until_contact); opening drives both fingers to
 // the open stop. Runs every physics step, as a real gripper's servo loop runs faster than the arm's.
 #include <Eigen/Core>
 

@@ -16,6 +16,7 @@
 #include <random>
 
 #include "core/arm_kinematics.h"
+#include "sim/gripper_driver.h"
 #include "sim/physics_world.h"
 #include "sim/robot_multibody.h"
 #include "sim/urdf_loader.h"
@@ -253,6 +254,51 @@ TEST_F(RobotDynamicsTest, GravityCompensationHoldsThroughPhysicsWorldSubsteps) {
     }
     std::printf("substeps %d: worst joint drift over 1 s = %.3g deg\n", substeps, worst * 180 / kPi);
     EXPECT_LT(worst, 0.1 * kPi / 180) << substeps << " substeps: drift " << worst * 180 / kPi << " deg";
+  }
+}
+
+}  // namespace
+}  // namespace twin
+
+namespace twin {
+namespace {
+
+// The gripper firmware closes at its set speed until it meets the object, then holds the set force,
+// whatever that force is: at 0.3 N the old force-proportional approach crept at 3 mm/s and the
+// fingers of a 2.7 s scripted grasp never reached a 50 mm foam brick.
+TEST_F(RobotDynamicsTest, GripperClosesAtItsSpeedUntilContactThenHoldsTheSetForce) {
+  const double speed = 0.05;
+  // Up to 2 N: against this rigid block a 4 N set force is a limit cycle (push 1.2-2.1 N; with the
+  // earlier force-proportional approach 0.9-37.8 N), the servo's gain on a rigid contact; soft
+  // objects, all the twin grasps, settle (the default grasp and the catalog run).
+  for (const double force : {0.3, 1.0, 2.0}) {
+    PhysicsSettings settings;
+    PhysicsWorld world(settings);
+    RobotMultibodyOptions opt;
+    opt.time_step_s = world.solverStepSeconds();
+    RobotMultibody mb(robot_, world.bullet(), Eigen::Isometry3d::Identity(), opt);
+    const ArmKinematics arm(robot_);
+    mb.setArmState(pose_);
+    // A fixed 40 mm block between the pads: each finger travels about 22 mm to reach it.
+    const Eigen::Isometry3d X_WT = mb.linkPose("tcp");
+    world.addStaticBox(Eigen::Vector3d(0.01, 0.02, 0.01), X_WT, 0.5);
+    GripperDriver gripper(mb);
+    double q_at_100ms = 0;
+    for (int step = 0; step < 2000; ++step) {  // 1 s
+      gripper.close(force, speed);
+      gripper.update(world.stepSeconds());
+      mb.applyArmTorques(arm.gravityTorques(mb.armPositions(), settings.gravity_W));
+      world.step();
+      if (step == 199) q_at_100ms = mb.fingerPositions()(0);
+    }
+    const Eigen::Vector2d q = mb.fingerPositions(), push = mb.fingerForces();
+    std::printf("set force %.1f N: finger travel %.1f mm after 0.1 s, %.2f / %.2f mm after 1 s, push %.3f / %.3f N\n",
+                force, q_at_100ms * 1e3, q(0) * 1e3, q(1) * 1e3, push(0), push(1));
+    EXPECT_GT(q_at_100ms, 0.8 * speed * 0.1) << "not closing at the set speed";
+    EXPECT_NEAR(q(0), 0.022, 5e-4);  // stopped at the block, not through it
+    EXPECT_NEAR(q(1), 0.022, 5e-4);
+    EXPECT_NEAR(push(0), force, 0.1 * force + 0.02);
+    EXPECT_NEAR(push(1), force, 0.1 * force + 0.02);
   }
 }
 
