@@ -233,6 +233,22 @@ TEST_F(RobotDynamicsTest, FingerMotorsHoldTargetsAndReadBackTheirForce) {
 namespace twin {
 namespace {
 
+// The twin's PhysicsWorld with the robot in it at q, its multibody stepping at the solver step.
+struct ArmInPhysicsWorld {
+  static RobotMultibodyOptions options(const PhysicsWorld& w) {
+    RobotMultibodyOptions o;
+    o.time_step_s = w.solverStepSeconds();
+    return o;
+  }
+  ArmInPhysicsWorld(const RobotDescription& robot, const PhysicsSettings& settings, const Vector6d& q)
+      : world(settings), mb(robot, world.bullet(), Eigen::Isometry3d::Identity(), options(world)), arm(robot) {
+    mb.setArmState(q);
+  }
+  PhysicsWorld world;
+  RobotMultibody mb;
+  ArmKinematics arm;
+};
+
 // PhysicsWorld::step() runs several Bullet substeps when a stiff soft body needs them; torques the
 // caller applied once per step must act through all of them (Bullet clears them after each). With
 // 1/substeps of the gravity compensation the arm sagged (266 mm at the 13 substeps of a thin cup).
@@ -240,12 +256,10 @@ TEST_F(RobotDynamicsTest, GravityCompensationHoldsThroughPhysicsWorldSubsteps) {
   for (const int substeps : {1, 4}) {
     PhysicsSettings settings;
     settings.substeps = substeps;
-    PhysicsWorld world(settings);
-    RobotMultibodyOptions opt;
-    opt.time_step_s = world.solverStepSeconds();
-    RobotMultibody mb(robot_, world.bullet(), Eigen::Isometry3d::Identity(), opt);
-    const ArmKinematics arm(robot_);
-    mb.setArmState(pose_);
+    ArmInPhysicsWorld a(robot_, settings, pose_);
+    PhysicsWorld& world = a.world;
+    RobotMultibody& mb = a.mb;
+    const ArmKinematics& arm = a.arm;
     double worst = 0;
     for (int step = 0; step < 2000; ++step) {  // 1 s
       mb.applyArmTorques(arm.gravityTorques(mb.armPositions(), settings.gravity_W));
@@ -273,12 +287,10 @@ TEST_F(RobotDynamicsTest, GripperClosesAtItsSpeedUntilContactThenHoldsTheSetForc
   // objects, all the twin grasps, settle (the default grasp and the catalog run).
   for (const double force : {0.3, 1.0, 2.0}) {
     PhysicsSettings settings;
-    PhysicsWorld world(settings);
-    RobotMultibodyOptions opt;
-    opt.time_step_s = world.solverStepSeconds();
-    RobotMultibody mb(robot_, world.bullet(), Eigen::Isometry3d::Identity(), opt);
-    const ArmKinematics arm(robot_);
-    mb.setArmState(pose_);
+    ArmInPhysicsWorld a(robot_, settings, pose_);
+    PhysicsWorld& world = a.world;
+    RobotMultibody& mb = a.mb;
+    const ArmKinematics& arm = a.arm;
     // A fixed 40 mm block between the pads: each finger travels about 22 mm to reach it.
     const Eigen::Isometry3d X_WT = mb.linkPose("tcp");
     world.addStaticBox(Eigen::Vector3d(0.01, 0.02, 0.01), X_WT, 0.5);
