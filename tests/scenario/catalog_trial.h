@@ -10,9 +10,16 @@
 
 namespace twin::catalog_trial {
 
-/// Phases shortened to 2.7 s in all: what is tested is that the object simulates stably through
-/// contact, squeeze, lift, hold and release, and what the damage rule says.
-inline Scenario catalogScenario(const std::string& category, double grip_force_N, double lift_m = 0.05) {
+/// The gripper's stroke per finger (85 mm opening): the close phase lasts long enough for the fingers
+/// to travel all of it at the closing speed, so that even the narrowest object is reached.
+constexpr double kFingerStroke_m = 0.0425;
+
+/// Phases shortened (3.05 s in all at the default 50 mm/s closing speed): what is tested is that the
+/// object simulates stably through contact, squeeze, lift, hold and release, and what the damage
+/// rule says. The fingers close at `close_speed_m_s` until they meet the object (a 2F-85 closes at
+/// 20-150 mm/s), then regulate the grip force.
+inline Scenario catalogScenario(const std::string& category, double grip_force_N, double lift_m = 0.05,
+                                double close_speed_m_s = 0.05) {
   Scenario s;
   s.name = "catalog_" + category;
   s.robot_urdf = defaultRobotUrdfPath();
@@ -20,7 +27,8 @@ inline Scenario catalogScenario(const std::string& category, double grip_force_N
   s.object.name = category;
   s.grasp.move_s = 0.2;
   s.grasp.approach_s = 0.5;
-  s.grasp.close_s = 0.6;
+  s.grasp.close_speed_m_s = close_speed_m_s;
+  s.grasp.close_s = 0.1 + kFingerStroke_m / close_speed_m_s;
   s.grasp.lift_s = 0.5;
   s.grasp.hold_s = 0.4;
   s.grasp.place_s = 0.3;
