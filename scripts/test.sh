@@ -4,6 +4,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup_debian.sh
 bash scripts/build.sh
-# The full-catalog squeeze-and-lift (label "catalog", about an hour here) is left to
+# The full-catalog squeeze-and-lift (label "catalog", 25-40 min here) is left to
 # `ctest -L catalog`; everything else runs. Extra arguments go to ctest.
 cd build && ctest --output-on-failure -j"$(nproc)" -LE "^catalog$" "$@"

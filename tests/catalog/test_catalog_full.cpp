@@ -1,4 +1,4 @@
-// The whole catalog through the squeeze-and-lift (label `catalog`; about an hour on this 2-core
+// The whole catalog through the squeeze-and-lift (label `catalog`; 25-40 min on this 2-core
 // machine, so not part of the everyday run: `ctest -L catalog`). Every category must simulate
 // stably (no NaN, no runaway energy, no escaped nodes) and report a damage verdict by rule and
 // margin; whether it is lifted is recorded, not required (some categories are wider than the
