@@ -15,7 +15,7 @@
 #include "sensors/ft_sensor_model.h"
 #include "sensors/gelsight_model.h"
 #include "sensors/rgbd_camera.h"
-#include "sensors/rig/ordered_worker.h"
+#include "sensors/ordered_worker.h"
 #include "sensors/rig/pad_contact_input.h"
 #include "sensors/rig/scene_render.h"
 #include "sensors/rig/scene_wrench.h"

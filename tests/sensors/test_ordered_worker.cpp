@@ -9,7 +9,7 @@
 #include <thread>
 #include <vector>
 
-#include "sensors/rig/ordered_worker.h"
+#include "sensors/ordered_worker.h"
 
 using namespace twin;
 
@@ -55,4 +55,21 @@ TEST(OrderedWorker, DestructorRunsWhatIsQueued) {
       });
   }
   EXPECT_EQ(count, 20);
+}
+
+TEST(OrderedWorker, AnErrorNobodyWaitedForIsReportedOnceByTheNextSubmit) {
+  OrderedWorker w(2);  // bounded: submit() waits for a free slot
+  const auto bad = w.submit([] { throw std::runtime_error("png write failed"); });
+  // Let the failing job run without waiting for it, as a producer that only submits would.
+  while (true) {
+    try {
+      w.submit([] {});
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "png write failed");
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_NO_THROW(w.wait(bad));  // reported once
+  EXPECT_NO_THROW(w.waitAll());
 }

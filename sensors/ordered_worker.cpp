@@ -1,8 +1,9 @@
-#include "sensors/rig/ordered_worker.h"
+#include "sensors/ordered_worker.h"
 
 namespace twin {
 
-OrderedWorker::OrderedWorker() : thread_([this] { run(); }) {}
+OrderedWorker::OrderedWorker(std::size_t max_queued)
+    : max_queued_(max_queued > 0 ? max_queued : 1), thread_([this] { run(); }) {}
 
 OrderedWorker::~OrderedWorker() {
   {
@@ -13,10 +14,19 @@ OrderedWorker::~OrderedWorker() {
   thread_.join();
 }
 
+void OrderedWorker::rethrowError() {
+  if (!error_) return;
+  std::exception_ptr e = error_;
+  error_ = nullptr;  // reported once
+  std::rethrow_exception(e);
+}
+
 OrderedWorker::Ticket OrderedWorker::submit(std::function<void()> job) {
   Ticket t;
   {
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] { return queue_.size() < max_queued_ || error_; });
+    rethrowError();
     queue_.push_back(std::move(job));
     t = ++submitted_;
   }
@@ -27,11 +37,16 @@ OrderedWorker::Ticket OrderedWorker::submit(std::function<void()> job) {
 void OrderedWorker::wait(Ticket ticket) {
   std::unique_lock<std::mutex> lock(mutex_);
   changed_.wait(lock, [&] { return done_ >= ticket; });
-  if (error_) {
-    std::exception_ptr e = error_;
-    error_ = nullptr;
-    std::rethrow_exception(e);
+  rethrowError();
+}
+
+void OrderedWorker::waitAll() {
+  Ticket last;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    last = submitted_;
   }
+  wait(last);
 }
 
 void OrderedWorker::run() {
@@ -42,6 +57,7 @@ void OrderedWorker::run() {
     std::function<void()> job = std::move(queue_.front());
     queue_.pop_front();
     lock.unlock();
+    changed_.notify_all();  // a queue slot is free
     std::exception_ptr failed;
     try {
       job();
