@@ -105,16 +105,10 @@ namespace {
 // One row of shading; free-standing with restrict-qualified pointers, planar outputs and no
 // branches so that it vectorises. rv^shininess by repeated squaring over kPowBits bits, each bit's
 // factor selected arithmetically (bit[b] is 0 or 1); max(x, 0) as (x + |x|) / 2, which is exact.
-constexpr int kPowBits = 10;  // shininess <= 1000 (the config's limit) < 2^10
-
-struct ShaderConstants {
-  float lx[3], ly[3], lz[3];
-  float ka, kd, ks, r0, inv_flat;
-  float bit[kPowBits];
-};
+constexpr int kPowBits = TactileShadingConstants::kPowBits;
 
 TWIN_VECTOR_CLONES
-void shadePixels(const ShaderConstants k, const float* __restrict gx, const float* __restrict gy,
+void shadePixels(const TactileShadingConstants k, const float* __restrict gx, const float* __restrict gy,
                  const float* __restrict depth, const float* __restrict nbh, const float* __restrict sens, int n,
                  float* __restrict out_r, float* __restrict out_g, float* __restrict out_b) {
   for (int i = 0; i < n; ++i) {
@@ -146,32 +140,27 @@ void shadePixels(const ShaderConstants k, const float* __restrict gx, const floa
 
 }  // namespace
 
-TactileShader::TactileShader(const TactileOptics& o, const Eigen::Matrix3d& L)
-    : ambient_(static_cast<float>(o.ambient)),
-      diffuse_(static_cast<float>(o.diffuse)),
-      specular_(static_cast<float>(o.specular)),
-      r0_(static_cast<float>(o.light_distance_mm)),
-      shininess_(o.shininess) {
+TactileShader::TactileShader(const TactileOptics& o, const Eigen::Matrix3d& L) : k_{} {
   TWIN_DEMAND(o.shininess >= 1 && o.shininess < (1 << kPowBits), "tactile shininess must be in [1, 1023]");
   for (int c = 0; c < 3; ++c) {
-    lx_[c] = static_cast<float>(L(c, 0));
-    ly_[c] = static_cast<float>(L(c, 1));
-    lz_[c] = static_cast<float>(L(c, 2));
+    k_.lx[c] = static_cast<float>(L(c, 0));
+    k_.ly[c] = static_cast<float>(L(c, 1));
+    k_.lz[c] = static_cast<float>(L(c, 2));
   }
-  const float flat = ambient_ + diffuse_ * lz_[0] + specular_ * ipow(std::max(0.f, lz_[0]), shininess_);
-  inv_flat_ = 1.f / flat;
+  k_.ka = static_cast<float>(o.ambient);
+  k_.kd = static_cast<float>(o.diffuse);
+  k_.ks = static_cast<float>(o.specular);
+  k_.r0 = static_cast<float>(o.light_distance_mm);
+  k_.inv_flat = 1.f / (k_.ka + k_.kd * k_.lz[0] + k_.ks * ipow(std::max(0.f, k_.lz[0]), o.shininess));
+  for (int b = 0; b < kPowBits; ++b) k_.bit[b] = static_cast<float>((o.shininess >> b) & 1);
 }
 
 void TactileShader::shadeRow(const float* slope_x, const float* slope_y, const float* depth_mm,
                              const float* neighbourhood, const float* sensitivity, int n, float* out) const {
-  ShaderConstants k{};
-  for (int c = 0; c < 3; ++c) k.lx[c] = lx_[c], k.ly[c] = ly_[c], k.lz[c] = lz_[c];
-  k.ka = ambient_, k.kd = diffuse_, k.ks = specular_, k.r0 = r0_, k.inv_flat = inv_flat_;
-  for (int b = 0; b < kPowBits; ++b) k.bit[b] = static_cast<float>((shininess_ >> b) & 1);
   if (!sensitivity && static_cast<int>(ones_.size()) < n) ones_.assign(n, 1.f);
   planes_.resize(static_cast<std::size_t>(n) * 3);
   float *r = planes_.data(), *g = r + n, *b = g + n;
-  shadePixels(k, slope_x, slope_y, depth_mm, neighbourhood, sensitivity ? sensitivity : ones_.data(), n, r, g, b);
+  shadePixels(k_, slope_x, slope_y, depth_mm, neighbourhood, sensitivity ? sensitivity : ones_.data(), n, r, g, b);
   for (int i = 0; i < n; ++i) {
     out[3 * i] = r[i];
     out[3 * i + 1] = g[i];

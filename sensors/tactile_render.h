@@ -57,6 +57,14 @@ void stampMarker(const TactileGrid& grid, const TactileOptics& o, double u_px, d
 Eigen::Vector3f shadingRatio(const TactileOptics& o, const Eigen::Matrix3d& lights, float dh_dx, float dh_dy,
                              float depth_mm);
 
+/// The optics' constants of the shading, in single precision, as the row shader uses them.
+struct TactileShadingConstants {
+  static constexpr int kPowBits = 10;  ///< shininess < 2^10 (the config allows up to 1000)
+  float lx[3], ly[3], lz[3];           ///< light directions, per LED
+  float ka, kd, ks, r0, inv_flat;      ///< ambient, diffuse, specular, LED distance, 1 / S(flat, 0)
+  float bit[kPowBits];                 ///< bit b of the shininess, as 0 or 1
+};
+
 /// The same shading for a row of pixels at a time, written for the vectoriser (the contact's pixels
 /// are the tactile frame's most expensive ones), with the optics' constants computed once.
 class TactileShader {
@@ -68,9 +76,7 @@ class TactileShader {
                 const float* sensitivity, int n, float* out) const;
 
  private:
-  float lx_[3], ly_[3], lz_[3];
-  float ambient_, diffuse_, specular_, r0_, inv_flat_;
-  int shininess_;
+  TactileShadingConstants k_;
   mutable std::vector<float> ones_;    // the sensitivity of a uniform gel
   mutable std::vector<float> planes_;  // one row's ratios, per channel
 };
