@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "sensors/camera_shaders.h"
 
 namespace twin::sensors {
 namespace {
@@ -15,86 +16,6 @@ namespace {
 double nowSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
-
-// Everything is shaded in the camera's optical frame C: the CPU composes X_CM = X_CW * X_WM in
-// double precision, so float precision is spent on camera-relative metres, not on world offsets.
-const char* kVertexShader = R"(#version 300 es
-layout(location = 0) in vec3 a_pos_M;
-layout(location = 1) in vec3 a_normal_M;
-uniform mat4 u_X_CM;
-uniform mat3 u_R_CM;
-uniform mat4 u_P;
-out vec3 v_pos_C;
-out vec3 v_normal_C;
-void main() {
-  vec4 p = u_X_CM * vec4(a_pos_M, 1.0);
-  v_pos_C = p.xyz;
-  v_normal_C = u_R_CM * a_normal_M;
-  gl_Position = u_P * p;
-}
-)";
-
-// Fragment cost dominates on llvmpipe (it is shaded on the CPU, 8 lanes at a time), so the
-// shader avoids transcendental functions where an exact identity or a tight fit exists: the sharp
-// highlight lobe is the glare lobe raised to the 16th power (4 squarings instead of a second pow),
-// and sRGB encoding uses a square-root fit (max error 0.6 of 255 levels) instead of pow(c, 1/2.4).
-const char* kFragmentShader = R"(#version 300 es
-precision highp float;
-in vec3 v_pos_C;
-in vec3 v_normal_C;
-uniform vec3 u_albedo;
-uniform float u_specular;
-uniform float u_shininess;
-uniform int u_face_normals;
-uniform float u_mesh_code;
-uniform int u_num_lights;
-uniform vec4 u_light_vec[4];  // w = 0: unit direction towards the light; w = 1: position (C)
-uniform vec3 u_light_rgb[4];  // colour * intensity * light scale
-uniform vec3 u_ambient_rgb;
-uniform vec3 u_gain_rgb;
-uniform float u_glare;
-layout(location = 0) out vec4 o_colour;
-layout(location = 1) out float o_depth_m;
-layout(location = 2) out vec4 o_material;
-vec3 encodeSrgb(vec3 c) {
-  c = clamp(c, 0.0, 1.0);
-  vec3 s1 = sqrt(c), s2 = sqrt(s1), s3 = sqrt(s2);
-  vec3 fit = 0.662002687 * s1 + 0.684122060 * s2 - 0.323583601 * s3 - 0.0225411470 * c;
-  return mix(c * 12.92, fit, step(vec3(0.0031308), c));
-}
-void main() {
-  vec3 n = (u_face_normals != 0) ? cross(dFdx(v_pos_C), dFdy(v_pos_C)) : v_normal_C;
-  n = normalize(n);
-  vec3 v = normalize(-v_pos_C);
-  float ndv = dot(n, v);
-  if (ndv < 0.0) { n = -n; ndv = -ndv; }  // two-sided: mesh winding is not trusted
-  vec3 diffuse_w = u_albedo * (1.0 - u_specular);
-  vec3 radiance = u_ambient_rgb * u_albedo;
-  for (int i = 0; i < 4; ++i) {
-    if (i >= u_num_lights) break;
-    vec3 l;
-    vec3 e = u_light_rgb[i];
-    if (u_light_vec[i].w == 0.0) {
-      l = u_light_vec[i].xyz;
-    } else {
-      vec3 d = u_light_vec[i].xyz - v_pos_C;
-      float d2 = max(dot(d, d), 1e-6);
-      l = d * inversesqrt(d2);
-      e /= d2;
-    }
-    float ndl = max(dot(n, l), 0.0);
-    float ndh = max(dot(n, normalize(l + v)), 0.0);
-    float broad = pow(ndh, u_shininess * 0.0625);
-    float b2 = broad * broad, b4 = b2 * b2, b8 = b4 * b4;
-    float lobe = b8 * b8 + u_glare * broad;
-    radiance += e * (ndl * (diffuse_w + vec3(u_specular * lobe)));
-  }
-  o_colour = vec4(encodeSrgb(radiance * u_gain_rgb), 1.0);
-  o_depth_m = v_pos_C.z;
-  float lum = dot(u_albedo, vec3(0.2126, 0.7152, 0.0722));
-  o_material = vec4(lum, u_specular, ndv, u_mesh_code);
-}
-)";
 
 GLuint compileShader(GLenum type, const char* src) {
   GLuint s = glCreateShader(type);
@@ -130,9 +51,11 @@ struct MeshRenderer::GpuMesh {
   std::uint64_t last_frame = 0;
 };
 
-struct MeshRenderer::Uniforms {
-  GLint X_CM, R_CM, P, albedo, specular, shininess, face_normals, mesh_code, num_lights, light_vec, light_rgb,
-      ambient_rgb, gain_rgb, glare;
+struct MeshRenderer::Program {
+  GLuint id = 0;
+  GLint X_CM, R_CM, P, albedo, specular, shininess, face_normals, mesh_code, light_vec, light_rgb, ambient_rgb,
+      gain_rgb, glare;
+  std::uint64_t frame_uniforms_set = 0;  // the frame whose camera, lights and imaging it holds
 };
 
 MeshRenderer::MeshRenderer(std::shared_ptr<EglContext> context) : context_(std::move(context)) {
@@ -143,28 +66,49 @@ MeshRenderer::MeshRenderer(std::shared_ptr<EglContext> context) : context_(std::
     throw EglError("mesh renderer: " + context_->glRenderer() + " (" + context_->glVersion() +
                    ") cannot render to float targets (needs OpenGL ES 3.2 or GL_EXT_color_buffer_float) "
                    "for the linear depth image");
-  GLuint vs = compileShader(GL_VERTEX_SHADER, kVertexShader);
-  GLuint fs = compileShader(GL_FRAGMENT_SHADER, kFragmentShader);
-  program_ = glCreateProgram();
-  glAttachShader(program_, vs);
-  glAttachShader(program_, fs);
-  glLinkProgram(program_);
+  // Compile one variant now, so that a driver that cannot build the shaders fails here, not in
+  // the first frame; the others are compiled when a scene first needs them.
+  program(ShadingVariant{0, 0, true});
+  checkGl("program setup");
+}
+
+MeshRenderer::Program& MeshRenderer::program(const ShadingVariant& variant) {
+  auto it = programs_.find(variant.key());
+  if (it != programs_.end()) return *it->second;
+  GLuint vs = compileShader(GL_VERTEX_SHADER, cameraVertexShader());
+  const std::string fs_source = cameraFragmentShader(variant);
+  GLuint fs = compileShader(GL_FRAGMENT_SHADER, fs_source.c_str());
+  auto p = std::make_unique<Program>();
+  p->id = glCreateProgram();
+  glAttachShader(p->id, vs);
+  glAttachShader(p->id, fs);
+  glLinkProgram(p->id);
   glDeleteShader(vs);
   glDeleteShader(fs);
   GLint ok = 0;
-  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
+  glGetProgramiv(p->id, GL_LINK_STATUS, &ok);
   if (!ok) {
     char log[2048] = {0};
-    glGetProgramInfoLog(program_, sizeof(log), nullptr, log);
+    glGetProgramInfoLog(p->id, sizeof(log), nullptr, log);
+    glDeleteProgram(p->id);
     throw EglError(std::string("mesh renderer: program link failed: ") + log);
   }
-  u_ = std::make_unique<Uniforms>();
-  auto loc = [&](const char* name) { return glGetUniformLocation(program_, name); };
-  *u_ = Uniforms{loc("u_X_CM"),     loc("u_R_CM"),       loc("u_P"),          loc("u_albedo"),
-                 loc("u_specular"), loc("u_shininess"),  loc("u_face_normals"), loc("u_mesh_code"),
-                 loc("u_num_lights"), loc("u_light_vec"), loc("u_light_rgb"),  loc("u_ambient_rgb"),
-                 loc("u_gain_rgb"), loc("u_glare")};
-  checkGl("program setup");
+  // A uniform that a variant does not use has location -1, and setting it is a no-op.
+  auto loc = [&](const char* name) { return glGetUniformLocation(p->id, name); };
+  p->X_CM = loc("u_X_CM");
+  p->R_CM = loc("u_R_CM");
+  p->P = loc("u_P");
+  p->albedo = loc("u_albedo");
+  p->specular = loc("u_specular");
+  p->shininess = loc("u_shininess");
+  p->face_normals = loc("u_face_normals");
+  p->mesh_code = loc("u_mesh_code");
+  p->light_vec = loc("u_light_vec");
+  p->light_rgb = loc("u_light_rgb");
+  p->ambient_rgb = loc("u_ambient_rgb");
+  p->gain_rgb = loc("u_gain_rgb");
+  p->glare = loc("u_glare");
+  return *programs_.emplace(variant.key(), std::move(p)).first->second;
 }
 
 MeshRenderer::~MeshRenderer() {
@@ -183,7 +127,7 @@ MeshRenderer::~MeshRenderer() {
   GLuint rbs[4] = {rb_colour_, rb_depth_lin_, rb_material_, rb_zbuffer_};
   glDeleteRenderbuffers(4, rbs);
   glDeleteFramebuffers(1, &fbo_);
-  glDeleteProgram(program_);
+  for (auto& [key, p] : programs_) glDeleteProgram(p->id);
 }
 
 void MeshRenderer::ensureTargets(int width_px, int height_px) {
@@ -335,7 +279,6 @@ void MeshRenderer::submit(const RenderScene& scene, const RenderCamera& camera, 
   glClearBufferfv(GL_COLOR, 2, zero4);
   glClearBufferfv(GL_DEPTH, 0, &one);
 
-  glUseProgram(program_);
   // Projection straight from the optical frame (x right, y down, z forward) to clip space: image
   // row v lands on framebuffer row v, so glReadPixels (bottom row first) returns the image top row
   // first with no flip. OpenCV pixel centres: u = fx x/z + cx is the centre of pixel column u.
@@ -348,11 +291,12 @@ void MeshRenderer::submit(const RenderScene& scene, const RenderCamera& camera, 
   P(2, 2) = static_cast<float>((f + n) / (f - n));
   P(2, 3) = static_cast<float>(-2.0 * f * n / (f - n));
   P(3, 2) = 1.0f;
-  glUniformMatrix4fv(u_->P, 1, GL_FALSE, P.data());
 
   const Eigen::Isometry3d X_CW = camera.X_WC.inverse();
   GLfloat light_vec[4 * kMaxLights] = {0};
   GLfloat light_rgb[3 * kMaxLights] = {0};
+  ShadingVariant variant;
+  variant.num_lights = static_cast<int>(scene.lights.size());
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& L = scene.lights[i];
     Eigen::Vector3d v;
@@ -364,6 +308,7 @@ void MeshRenderer::submit(const RenderScene& scene, const RenderCamera& camera, 
     } else {
       v = X_CW * L.vector_W;
       w = 1.0f;
+      variant.point_lights |= 1u << i;
     }
     const Eigen::Vector3f e = L.colour * (L.intensity * imaging.light_scale);
     for (int k = 0; k < 3; ++k) {
@@ -372,13 +317,23 @@ void MeshRenderer::submit(const RenderScene& scene, const RenderCamera& camera, 
     }
     light_vec[4 * i + 3] = w;
   }
-  glUniform1i(u_->num_lights, static_cast<GLint>(scene.lights.size()));
-  glUniform4fv(u_->light_vec, kMaxLights, light_vec);
-  glUniform3fv(u_->light_rgb, kMaxLights, light_rgb);
   const Eigen::Vector3f ambient = scene.ambient * imaging.light_scale;
-  glUniform3fv(u_->ambient_rgb, 1, ambient.data());
-  glUniform3fv(u_->gain_rgb, 1, gain.data());
-  glUniform1f(u_->glare, imaging.glare);
+  // Each program holds its own uniforms: a variant's camera, lights and imaging are set the first
+  // time this frame draws with it.
+  Program* current = nullptr;
+  auto use = [&](Program& p) {
+    if (&p == current) return;
+    current = &p;
+    glUseProgram(p.id);
+    if (p.frame_uniforms_set == frame_) return;
+    p.frame_uniforms_set = frame_;
+    glUniformMatrix4fv(p.P, 1, GL_FALSE, P.data());
+    glUniform4fv(p.light_vec, kMaxLights, light_vec);
+    glUniform3fv(p.light_rgb, kMaxLights, light_rgb);
+    glUniform3fv(p.ambient_rgb, 1, ambient.data());
+    glUniform3fv(p.gain_rgb, 1, gain.data());
+    glUniform1f(p.glare, imaging.glare);
+  };
 
   for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
     const RenderMesh& mesh = scene.meshes[i];
@@ -390,13 +345,16 @@ void MeshRenderer::submit(const RenderScene& scene, const RenderCamera& camera, 
     const Eigen::Isometry3d X_CM = X_CW * mesh.X_WM;
     const Eigen::Matrix4f X_CM_f = X_CM.matrix().cast<float>();
     const Eigen::Matrix3f R_CM_f = X_CM.linear().cast<float>();
-    glUniformMatrix4fv(u_->X_CM, 1, GL_FALSE, X_CM_f.data());
-    glUniformMatrix3fv(u_->R_CM, 1, GL_FALSE, R_CM_f.data());
-    glUniform3fv(u_->albedo, 1, mesh.albedo.data());
-    glUniform1f(u_->specular, mesh.specular);
-    glUniform1f(u_->shininess, std::max(mesh.shininess, 1.0f));
-    glUniform1i(u_->face_normals, g.has_normals ? 0 : 1);
-    glUniform1f(u_->mesh_code, static_cast<float>((i % 255) + 1) / 255.0f);
+    variant.specular = mesh.specular > 0.0f;
+    Program& prog = program(variant);
+    use(prog);
+    glUniformMatrix4fv(prog.X_CM, 1, GL_FALSE, X_CM_f.data());
+    glUniformMatrix3fv(prog.R_CM, 1, GL_FALSE, R_CM_f.data());
+    glUniform3fv(prog.albedo, 1, mesh.albedo.data());
+    glUniform1f(prog.specular, mesh.specular);
+    glUniform1f(prog.shininess, std::max(mesh.shininess, 1.0f));
+    glUniform1i(prog.face_normals, g.has_normals ? 0 : 1);
+    glUniform1f(prog.mesh_code, static_cast<float>((i % 255) + 1) / 255.0f);
     if (mesh.cull_back_faces != culling) {
       culling = mesh.cull_back_faces;
       if (culling) glEnable(GL_CULL_FACE);

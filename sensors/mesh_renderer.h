@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/messages.h"
+#include "sensors/camera_shaders.h"
 #include "sensors/egl_context.h"
 
 namespace twin::sensors {
@@ -120,18 +121,19 @@ class MeshRenderer {
 
  private:
   struct GpuMesh;
+  struct Program;
+  /// The compiled program of a shading variant (compiled on first use, then cached).
+  Program& program(const ShadingVariant& variant);
   void ensureTargets(int width_px, int height_px);
   GpuMesh& upload(const RenderMesh& mesh);
   std::shared_ptr<EglContext> context_;
   std::unordered_map<std::uint64_t, std::unique_ptr<GpuMesh>> meshes_;
-  unsigned program_ = 0, fbo_ = 0, rb_colour_ = 0, rb_depth_lin_ = 0, rb_material_ = 0, rb_zbuffer_ = 0;
+  std::unordered_map<std::uint32_t, std::unique_ptr<Program>> programs_;
+  unsigned fbo_ = 0, rb_colour_ = 0, rb_depth_lin_ = 0, rb_material_ = 0, rb_zbuffer_ = 0;
   int width_px_ = 0, height_px_ = 0;
   bool pending_ = false;
   std::uint64_t frame_ = 0;
   RenderTimings timings_;
-  double submit_start_s_ = 0;
-  struct Uniforms;
-  std::unique_ptr<Uniforms> u_;
 };
 
 /// Smooth per-vertex normals: area-weighted average of the faces sharing each vertex. For callers
