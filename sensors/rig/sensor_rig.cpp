@@ -20,12 +20,26 @@ SensorRig::SensorRig(const SensorRigSettings& settings, std::uint64_t seed, Mess
   for (int f = 0; f < 2; ++f)
     pads_[f] = std::make_unique<GelSightModel>(settings.gelsight, Rng(seed).substream(f == 0 ? "tactile_left" : "tactile_right"), f);
   if (settings.camera_enabled) {
-    camera_ = std::make_unique<sensors::RgbdCamera>(settings.camera);
-    renderer_name_ = camera_->rendererName();
+    camera_worker_.wait(camera_worker_.submit([this] {
+      camera_ = std::make_unique<sensors::RgbdCamera>(settings_.camera);
+      renderer_name_ = camera_->rendererName();
+    }));
   }
 }
 
-SensorRig::~SensorRig() = default;
+SensorRig::~SensorRig() {
+  if (!camera_) return;
+  try {
+    camera_worker_.waitAll();  // frames still in flight use camera_
+  } catch (...) {
+    // The frame's error was the episode's to report; the camera must still go.
+  }
+  try {
+    camera_worker_.wait(camera_worker_.submit([this] { camera_.reset(); }));
+  } catch (...) {
+    // Releasing the GL objects failed: nothing more can be done in a destructor.
+  }
+}
 
 void SensorRig::start(const GraspScene& scene) {
   wrench_ = std::make_unique<SceneWrench>(scene);
@@ -51,19 +65,18 @@ void SensorRig::afterStep(const GraspScene& scene, TimeUs now_us) {
     });
   }
   collectTactile(now_us, false);
-  if (camera_) {
-    // A frame is rendered while physics goes on (llvmpipe's threads or the GPU work beside this
-    // one) and read back when it is due for delivery, or before the next frame starts.
-    const bool due = isDue(now_us, t.camera_period_us, t.camera_phase_us);
-    if (camera_pending_ && (due || now_us >= camera_capture_us_ + t.camera_latency_us)) finishCameraFrame();
-    if (due) {
-      camera_->beginCapture(render_->update(scene), now_us);
-      camera_pending_ = true;
-      camera_capture_us_ = now_us;
-      if (t.camera_latency_us == 0) finishCameraFrame();
-    }
-  }
+  if (camera_ && isDue(now_us, t.camera_period_us, t.camera_phase_us)) submitCameraFrame(scene, now_us);
+  collectCamera(now_us, false);
   deliver(now_us);
+}
+
+void SensorRig::submitCameraFrame(const GraspScene& scene, TimeUs now_us) {
+  // The job gets its own copy of the scene as it is now: physics moves on while it renders.
+  auto snapshot = std::make_shared<const sensors::RenderScene>(render_->update(scene));
+  pending_camera_.emplace_back();
+  PendingCamera* p = &pending_camera_.back();  // deque elements keep their address
+  p->capture_us = now_us;
+  p->ticket = camera_worker_.submit([this, p, snapshot] { camera_->capture(*snapshot, p->capture_us, camera_rng_, p->msg); });
 }
 
 void SensorRig::collectTactile(TimeUs now_us, bool all) {
@@ -76,11 +89,14 @@ void SensorRig::collectTactile(TimeUs now_us, bool all) {
   }
 }
 
-void SensorRig::finishCameraFrame() {
-  CameraFrameMsg msg;
-  camera_->finishCapture(camera_rng_, msg);
-  camera_pending_ = false;
-  camera_line_.push(std::move(msg), camera_capture_us_);
+void SensorRig::collectCamera(TimeUs now_us, bool all) {
+  const TimeUs latency = settings_.timing.camera_latency_us;
+  while (!pending_camera_.empty() && (all || now_us >= pending_camera_.front().capture_us + latency)) {
+    PendingCamera& p = pending_camera_.front();
+    camera_worker_.wait(p.ticket);
+    camera_line_.push(std::move(p.msg), p.capture_us);
+    pending_camera_.pop_front();
+  }
 }
 
 void SensorRig::deliver(TimeUs now_us) {
@@ -92,7 +108,7 @@ void SensorRig::deliver(TimeUs now_us) {
 void SensorRig::finish(const GraspScene&) {
   // Measurements whose delivery time lies past the episode's end.
   collectTactile(0, true);
-  if (camera_pending_) finishCameraFrame();
+  collectCamera(0, true);
 }
 
 }  // namespace twin

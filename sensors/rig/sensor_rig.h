@@ -1,9 +1,11 @@
 #pragma once
 // The emulated sensors attached to a grasp scene: each samples the physics state when its period
-// is due (tick step 1 of docs/physics.md), pushes the stamped measurement into its delay line (a
-// camera frame once it has been read back, at the latest at its delivery time: rendering overlaps
-// the physics steps in between; the frame shows the scene at its capture time either way), and
+// is due (tick step 1 of docs/physics.md), pushes the stamped measurement into its delay line, and
 // delivered messages (capture + latency <= now) go to a sink: the controller's inbox, or a dump.
+// The images are made off the physics thread, during their sensor's latency: the GelSight images
+// on one worker, the camera frame (render, readback, D435i model) on another that owns the camera
+// and its EGL context. Each worker runs its jobs in order, so every image is bit-identical to an
+// inline run; the rig waits for a frame only when it is due for delivery.
 #include <deque>
 #include <memory>
 #include <optional>
@@ -55,9 +57,11 @@ class SensorRig : public StepListener {
 
  private:
   void deliver(TimeUs now_us);
-  void finishCameraFrame();
-  /// Moves finished tactile frames that are due (or all of them) into the delay line, in order.
+  /// Hands the scene as it is now to the camera worker.
+  void submitCameraFrame(const GraspScene& scene, TimeUs now_us);
+  /// Move finished frames that are due (or all of them) into their delay line, in order.
   void collectTactile(TimeUs now_us, bool all);
+  void collectCamera(TimeUs now_us, bool all);
   SensorRigSettings settings_;
   MessageSink& sink_;
   Rng camera_rng_;
@@ -71,8 +75,6 @@ class SensorRig : public StepListener {
   DelayLine<TactileMsg> tactile_line_;
   DelayLine<CameraFrameMsg> camera_line_;
   std::string renderer_name_;
-  bool camera_pending_ = false;  // a frame submitted and not yet read back
-  TimeUs camera_capture_us_ = 0;
   // Tactile frames sampled and handed to the worker, oldest first.
   struct PendingTactile {
     TimeUs capture_us = 0;
@@ -81,7 +83,16 @@ class SensorRig : public StepListener {
     OrderedWorker::Ticket ticket = 0;
   };
   std::deque<PendingTactile> pending_tactile_;
-  OrderedWorker worker_;  // last: destroyed (joined) first, while what its jobs use still exists
+  struct PendingCamera {
+    TimeUs capture_us = 0;
+    CameraFrameMsg msg;
+    OrderedWorker::Ticket ticket = 0;
+  };
+  std::deque<PendingCamera> pending_camera_;
+  // Last: destroyed (joined) first, while what their jobs use still exists. The camera worker
+  // creates, uses and destroys camera_: an EGL context is current on one thread only.
+  OrderedWorker camera_worker_;
+  OrderedWorker worker_;
 };
 
 }  // namespace twin

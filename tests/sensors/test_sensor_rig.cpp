@@ -97,6 +97,49 @@ TEST(SensorRig, FirstMessageReflectingAChangeArrivesExactlyAtCapturePlusLatency)
   }
 }
 
+// The rig renders its camera frames on a worker thread from a copy of the scene taken at the
+// capture tick. Each frame must be the one an inline camera captures at that tick with the same
+// noise stream, also when the latency is longer than the period (two frames in flight) and while
+// the arm moves every step.
+TEST(SensorRig, CameraFramesFromTheWorkerEqualInlineCapturesAtTheSameTicks) {
+  const Scenario scenario = loadScenario(kDefault);
+  GraspScene scene(scenario);
+  ScriptedGrasp plan(scene.kinematics(), scenario.grasp, scene.objectStartPose());
+  Vector6d q = plan.homeConfiguration();
+  scene.robot().setArmState(q);
+  Recorder rec;
+  SensorRigSettings settings;
+  settings.camera.X_WC = defaultCameraPose();
+  settings.timing.camera_latency_us = 50'000;  // > the 33 ms period
+  const std::uint64_t seed = 5;
+  SensorRig rig(settings, seed, rec);
+  rig.start(scene);
+  SceneRender inline_render(scene);
+  sensors::RgbdCamera inline_camera(settings.camera);
+  Rng inline_rng = Rng(seed).substream("camera");
+  std::vector<CameraFrameMsg> expected;
+  while (scene.world().time() < 200'000) {
+    q[0] += 2e-4;  // the base turns: every frame sees a different arm
+    scene.robot().setArmState(q);
+    scene.world().step();
+    const TimeUs now = scene.world().time();
+    rig.afterStep(scene, now);
+    if (isDue(now, settings.timing.camera_period_us, settings.timing.camera_phase_us))
+      expected.push_back(inline_camera.capture(inline_render.update(scene), now, inline_rng));
+  }
+  rig.finish(scene);
+  ASSERT_GE(rec.frames.size(), 4u);
+  ASSERT_LE(rec.frames.size(), expected.size());
+  for (std::size_t i = 0; i < rec.frames.size(); ++i) {
+    const CameraFrameMsg& got = rec.frames[i].m;
+    EXPECT_EQ(rec.frames[i].delivered, got.capture_us + settings.timing.camera_latency_us);
+    EXPECT_EQ(got.capture_us, expected[i].capture_us);
+    EXPECT_TRUE(got.rgb == expected[i].rgb) << "colour of frame " << i;
+    EXPECT_TRUE(got.depth_mm == expected[i].depth_mm) << "depth of frame " << i;
+  }
+  EXPECT_FALSE(rec.frames.front().m.rgb == rec.frames.back().m.rgb);
+}
+
 TEST(SensorRig, WristSensorReadsTheGrippersWeightAtRest) {
   const Scenario scenario = loadScenario(kDefault);
   GraspScene scene(scenario);
