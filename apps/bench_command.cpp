@@ -1,4 +1,5 @@
 #include "apps/bench_command.h"
+#include "apps/bench_camera_scene.h"
 #include "apps/bench_sensor_cost.h"
 
 #include <cfloat>
@@ -20,6 +21,7 @@ struct BenchOptions {
   int max_nodes = 1000;
   bool skip_grasp = false;
   int sensor_repeats = 0;  // > 0: also measure the sensors' cost on the scenario, this many times
+  bool camera = false;     // also time camera frames on the scenario's own scene
   std::string scenario = std::string(TWIN_ASSETS_DIR) + "/scenarios/default_grasp.yaml";
 };
 
@@ -89,12 +91,16 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_option("--sensors", o->sensor_repeats,
                   "Also measure what the emulated sensors (and --dump) add to the scenario's wall time; N runs each")
       ->check(CLI::Range(1, 20));
+  cmd->add_flag("--camera", o->camera,
+                "Also time the camera frame (render + readback + D435i model) on the scenario's own scene, at every "
+                "camera period of its scripted grasp (set LP_NUM_THREADS for llvmpipe's rasteriser threads)");
   cmd->add_option("--scenario", o->scenario, "Scenario whose real-time factor is measured")->capture_default_str();
   cmd->callback([o]() {
     std::printf("# twin bench (Bullet %s, one thread)\n\n", bulletVersionString().c_str());
     benchStepCost(*o);
     if (!o->skip_grasp) benchGrasp(*o);
     if (o->sensor_repeats > 0) benchSensorCost(o->scenario, o->sensor_repeats);
+    if (o->camera) benchCameraScene(o->scenario);
   });
 }
 
