@@ -44,14 +44,20 @@ double changedFraction(const std::vector<std::uint8_t>& a, const std::vector<std
   return static_cast<double>(n) / static_cast<double>(a.size());
 }
 
+/// The default scenario's scene with the arm at the scripted grasp's home configuration.
+struct HomeScene {
+  Scenario scenario = loadScenario(kDefault);
+  GraspScene scene{scenario};
+  Vector6d q = ScriptedGrasp(scene.kinematics(), scenario.grasp, scene.objectStartPose()).homeConfiguration();
+  HomeScene() { scene.robot().setArmState(q); }
+};
+
 }  // namespace
 
 TEST(SensorRig, FirstMessageReflectingAChangeArrivesExactlyAtCapturePlusLatency) {
-  const Scenario scenario = loadScenario(kDefault);
-  GraspScene scene(scenario);
-  ScriptedGrasp plan(scene.kinematics(), scenario.grasp, scene.objectStartPose());
-  Vector6d q = plan.homeConfiguration();
-  scene.robot().setArmState(q);
+  HomeScene home;
+  GraspScene& scene = home.scene;
+  Vector6d& q = home.q;
   Recorder rec;
   SensorRigSettings settings;
   settings.camera.X_WC = defaultCameraPose();
@@ -102,11 +108,9 @@ TEST(SensorRig, FirstMessageReflectingAChangeArrivesExactlyAtCapturePlusLatency)
 // noise stream, also when the latency is longer than the period (two frames in flight) and while
 // the arm moves every step.
 TEST(SensorRig, CameraFramesFromTheWorkerEqualInlineCapturesAtTheSameTicks) {
-  const Scenario scenario = loadScenario(kDefault);
-  GraspScene scene(scenario);
-  ScriptedGrasp plan(scene.kinematics(), scenario.grasp, scene.objectStartPose());
-  Vector6d q = plan.homeConfiguration();
-  scene.robot().setArmState(q);
+  HomeScene home;
+  GraspScene& scene = home.scene;
+  Vector6d& q = home.q;
   Recorder rec;
   SensorRigSettings settings;
   settings.camera.X_WC = defaultCameraPose();
@@ -141,10 +145,8 @@ TEST(SensorRig, CameraFramesFromTheWorkerEqualInlineCapturesAtTheSameTicks) {
 }
 
 TEST(SensorRig, WristSensorReadsTheGrippersWeightAtRest) {
-  const Scenario scenario = loadScenario(kDefault);
-  GraspScene scene(scenario);
-  ScriptedGrasp plan(scene.kinematics(), scenario.grasp, scene.objectStartPose());
-  scene.robot().setArmState(plan.homeConfiguration());
+  HomeScene home;
+  GraspScene& scene = home.scene;
   Recorder rec;
   SensorRigSettings settings;
   settings.camera_enabled = false;
