@@ -2,10 +2,10 @@
 // The camera's GLSL ES 3.00 shaders. The fragment shader is generated per shading variant: the
 // lights' count and kinds and whether the surface has a specular term are compile-time constants
 // of the variant, so each light is one straight-line block of code with no loop, no branch on
-// its kind and, on matte surfaces, no highlight. On llvmpipe, which shades on the CPU, that took
-// the twin's scene from 15.8 to about 11 ms of CPU per frame (docs/sensors.md); the images
-// are the same as from one general shader, because every variant does the same arithmetic on
-// the terms it keeps and a term it drops is exactly zero.
+// its kind and, on matte surfaces, no highlight. On llvmpipe, which shades on the CPU, that
+// saved about a third of the camera frame (measured in docs/sensors.md). The images are the same
+// as from one general shader, because every variant does the same arithmetic on the terms it
+// keeps and a term it drops is exactly zero.
 #include <cstdint>
 #include <string>
 

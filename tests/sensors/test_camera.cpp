@@ -336,6 +336,62 @@ TEST(CameraRgb, HalfTheLightGivesHalfTheLinearSignal) {
   EXPECT_NEAR(m_half / m_full, 0.5, 0.05);
 }
 
+// The fragment shader is generated per variant (light count and kinds, matte or specular). Each
+// variant must give the Blinn-Phong radiance of docs/sensors.md: here at the centre of a square
+// facing the camera, computed on the CPU, for a directional light alone and with a point light
+// added, on a matte and on a glossy surface.
+TEST(CameraRgb, EveryShadingVariantGivesTheDocumentedRadiance) {
+  MeshRenderer r(sharedContext());
+  RenderCamera cam;
+  cam.intrinsics = d435iIntrinsics(64, 48);
+  ImagingParams imaging;
+  imaging.glare = 0.3f;
+  Light key;  // travels along +z, away from the camera: n.l = n.h = 1 at the centre
+  key.vector_W = Eigen::Vector3d(0, 0, 1);
+  key.intensity = 0.4f;
+  Light lamp;
+  lamp.kind = Light::Kind::Point;
+  lamp.vector_W = Eigen::Vector3d(0.3, 0, 0);
+  lamp.intensity = 0.1f;
+  const double z = 0.6, albedo = 0.5, ambient = 0.15, shininess = 32;
+  // Blinn-Phong at the centre point p = (0, 0, z), normal and view direction (0, 0, -1).
+  auto expected = [&](bool with_lamp, double specular) {
+    const Eigen::Vector3d n(0, 0, -1), v(0, 0, -1);
+    double radiance = ambient * albedo;
+    auto add = [&](const Eigen::Vector3d& l, double e) {
+      const double ndh = std::max(0.0, n.dot((l + v).normalized()));
+      const double broad = std::pow(ndh, shininess / 16);
+      const double lobe = std::pow(broad, 16) + imaging.glare * broad;
+      radiance += e * std::max(0.0, n.dot(l)) * (albedo * (1 - specular) + specular * lobe);
+    };
+    add(Eigen::Vector3d(0, 0, -1), key.intensity);
+    if (with_lamp) {
+      const Eigen::Vector3d d = lamp.vector_W - Eigen::Vector3d(0, 0, z);
+      add(d.normalized(), lamp.intensity / d.squaredNorm());
+    }
+    return radiance;
+  };
+  for (bool with_lamp : {false, true})
+    for (double specular : {0.0, 0.3}) {
+      RenderScene scene;
+      scene.ambient = Eigen::Vector3f::Constant(static_cast<float>(ambient));
+      scene.lights = {key};
+      if (with_lamp) scene.lights.push_back(lamp);
+      RenderMesh m = square(1, z, 1.0, static_cast<float>(albedo));
+      m.specular = static_cast<float>(specular);
+      m.shininess = static_cast<float>(shininess);
+      scene.meshes.push_back(m);
+      RenderOutput out;
+      r.render(scene, cam, imaging, out);
+      const std::size_t centre = 4 * (24 * 64 + 32);
+      const double got = decodeSrgb(out.rgba[centre] / 255.0);
+      // One 8-bit level near 0.4 is about 0.0035 in linear units; the sRGB fit adds up to 0.6 level.
+      EXPECT_NEAR(got, expected(with_lamp, specular), 0.006) << "lamp " << with_lamp << ", specular " << specular;
+      std::printf("lamp %d specular %.1f: rendered %.4f, Blinn-Phong %.4f\n", with_lamp, specular, got,
+                  expected(with_lamp, specular));
+    }
+}
+
 TEST(CameraRgb, SensorNoiseFollowsReadPlusShotModel) {
   RenderScene scene = frontLitScene();
   scene.meshes.push_back(square(1, 0.6, 2.0, 0.5f));
