@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "sim/episode.h"
@@ -33,7 +34,21 @@ class CountingSink : public MessageSink {
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+/// "+32 % (+29 to +49 %)": the median and range of the per-repeat overheads. Each repeat's runs
+/// follow one another, so its ratio is taken under one machine load; on a shared machine that
+/// is steadier than the ratio of the medians.
+std::string pairedOverhead(const std::vector<double>& base, const std::vector<double>& with) {
+  std::vector<double> pct;
+  for (std::size_t r = 0; r < base.size(); ++r) pct.push_back(100.0 * (with[r] / base[r] - 1.0));
+  char buf[96];
+  const auto [lo, hi] = std::minmax_element(pct.begin(), pct.end());
+  if (pct.size() == 1) std::snprintf(buf, sizeof(buf), "%+.0f %%", pct[0]);
+  else std::snprintf(buf, sizeof(buf), "%+.0f %% (%+.0f to %+.0f %%)", median(pct), *lo, *hi);
+  return buf;
 }
 
 }  // namespace
@@ -79,12 +94,12 @@ void benchSensorCost(const std::string& scenario_path, int repeats) {
   std::printf("\n## Sensor cost on the scripted grasp (%s, %.2f s simulated, median of %d; camera by %s, "
               "LP_NUM_THREADS=%s)\n\n",
               s.name.c_str(), s.durationSeconds(), repeats, renderer.c_str(), lp ? lp : "unset");
-  std::printf("| run | wall time s | overhead vs no sensors |\n|---|---|---|\n");
+  std::printf("| run | median wall time s | overhead vs no sensors: median of the repeats (range) |\n|---|---|---|\n");
   std::printf("| no sensors | %.2f | - |\n", base);
-  std::printf("| all sensors emulated (%ld messages delivered) | %.2f | %+.0f %% |\n", messages, with,
-              100.0 * (with / base - 1.0));
-  std::printf("| sensors + --dump (%d images, PNG on a worker thread) | %.2f | %+.0f %% |\n", frames, with_dump,
-              100.0 * (with_dump / base - 1.0));
+  std::printf("| all sensors emulated (%ld messages delivered) | %.2f | %s |\n", messages, with,
+              pairedOverhead(off, on).c_str());
+  std::printf("| sensors + --dump (%d images, PNG on a worker thread) | %.2f | %s |\n", frames, with_dump,
+              pairedOverhead(off, dumped).c_str());
 }
 #else
 void benchSensorCost(const std::string&, int) {
