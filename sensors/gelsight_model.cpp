@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "sensors/image_noise.h"
 #include "sensors/vector_clones.h"
+#include "sensors/winkler_gel.h"
 
 namespace twin {
 namespace {
@@ -281,7 +282,16 @@ TactileMsg GelSightModel::sense(TimeUs capture_us, const TactileContactInput& co
   TWIN_DEMAND(!started_ || capture_us >= last_us_, "tactile frames must be captured in time order");
   const TactileGrid& g = params_.grid;
   const int W = g.width_px;
-  rasterizeIndentation(g, contact, params_.gel.thickness_mm, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box);
+  const double t_gel = params_.gel.thickness_mm;
+  if (contact.normal_load_N >= 0) {
+    // A known load: the surface is the object's shape, its gap within the gel's thickness is
+    // reached, and the gel is pressed as far as the load takes it.
+    rasterizeIndentation(g, contact, 2 * t_gel, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box, t_gel);
+    carryLoadOnWinklerGel(truth_.depth_mm, W, truth_.contact_box, t_gel, t_gel, contact.normal_load_N,
+                          defaultNormalForceK(params_.gel), g.mm_per_px * g.mm_per_px, load_scratch_);
+  } else {
+    rasterizeIndentation(g, contact, t_gel, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box);
+  }
 
   // Gel spreading: clear the previous spread region, copy the new imprint, blur it.
   std::vector<float>& gd = truth_.gel_depth_mm;

@@ -74,7 +74,7 @@ inline double defaultNormalForceK(const GelParams& g) { return g.youngs_modulus_
 
 /// Ground truth of the last frame (for tests and the evaluator, never for the controller).
 struct GelSightTruth {
-  std::vector<float> depth_mm;      ///< rasterised penetration
+  std::vector<float> depth_mm;      ///< rasterised penetration, or the Winkler depth under a given load
   std::vector<float> gel_depth_mm;  ///< after spreading
   PixelBox contact_box;             ///< pixels with penetration > 0
   std::vector<Eigen::Vector2d> marker_px;  ///< where each marker was drawn
@@ -127,6 +127,7 @@ class GelSightModel {
   double angle_rad_ = 0;
   // Scratch.
   std::vector<float> shear_x_, shear_y_, scratch_, image_f_, shade_, shade_row_, plane_;
+  std::vector<float> load_scratch_;  // carryLoadOnWinklerGel's pressed pixels
   PixelBox gel_box_;
   // Marker factor of the current frame, kept incrementally: most markers sit at rest in most
   // frames, so only the boxes of moved markers are re-stamped (and restored the frame after).

@@ -31,7 +31,7 @@ PixelBox PixelBox::grown(int r, int width_px, int height_px) const {
 
 void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& in, double gel_thickness_mm,
                           std::vector<float>& depth_mm, std::vector<float>& shear_x_mm, std::vector<float>& shear_y_mm,
-                          PixelBox& box) {
+                          PixelBox& box, double lift_mm) {
   const int W = grid.width_px, H = grid.height_px;
   const bool with_shear = !in.shear_G_mm.empty();
   TWIN_DEMAND(!with_shear || in.shear_G_mm.size() == in.vertices_G_mm.size(),
@@ -48,14 +48,14 @@ void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& in
     std::fill(depth_mm.begin() + v * W + box.u0, depth_mm.begin() + v * W + box.u1 + 1, 0.f);
   box = PixelBox{};
 
-  const float cap = static_cast<float>(gel_thickness_mm);
+  const float cap = static_cast<float>(gel_thickness_mm), lift = static_cast<float>(lift_mm);
   const int nv = static_cast<int>(in.vertices_G_mm.size());
   for (const Eigen::Vector3i& t : in.triangles) {
     TWIN_DEMAND(t.minCoeff() >= 0 && t.maxCoeff() < nv, "triangle index out of range");
     const Eigen::Vector3f& A = in.vertices_G_mm[t[0]];
     const Eigen::Vector3f& B = in.vertices_G_mm[t[1]];
     const Eigen::Vector3f& C = in.vertices_G_mm[t[2]];
-    if (A.z() >= 0 && B.z() >= 0 && C.z() >= 0) continue;  // touches nothing: depth is linear, clamp at 0
+    if (A.z() >= lift && B.z() >= lift && C.z() >= lift) continue;  // touches nothing: depth is linear, clamp at 0
     // Pixel coordinates of the vertices.
     const float ax = static_cast<float>(grid.uPx(A.x())), ay = static_cast<float>(grid.vPx(A.y()));
     const float bx = static_cast<float>(grid.uPx(B.x())), by = static_cast<float>(grid.vPx(B.y()));
@@ -68,7 +68,7 @@ void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& in
     const int v1 = std::min(H - 1, static_cast<int>(std::floor(std::max({ay, by, cy}))));
     if (u0 > u1 || v0 > v1) continue;
     const float inv = 1.f / area;
-    const float pa = -A.z(), pb = -B.z(), pc = -C.z();
+    const float pa = lift - A.z(), pb = lift - B.z(), pc = lift - C.z();
     for (int v = v0; v <= v1; ++v) {
       const float py = static_cast<float>(v);
       for (int u = u0; u <= u1; ++u) {

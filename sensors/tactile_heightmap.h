@@ -35,6 +35,11 @@ struct TactileContactInput {
   /// Optional, one per vertex: the surface point's tangential (x, y) displacement since the contact
   /// began, e.g. from the soft body's nodes. Empty = unknown (then the velocity below is used).
   std::vector<Eigen::Vector2f> shear_G_mm;
+  /// Optional: the normal load on the gel's field (N), e.g. the simulated contact force. When given
+  /// (>= 0), z is read as the surface's gap to the gel and the gel is indented under this load as a
+  /// Winkler layer (sensors/winkler_gel.h); the gap's sign is not a penetration then. When not
+  /// given (< 0), the gel's depth is the surface's own penetration max(0, -z): a press of known depth.
+  double normal_load_N = -1;
   /// Used when shear_G_mm is empty: the object's rigid in-plane motion over the pad, which the model
   /// integrates from the moment contact begins. Rotation is about G's z axis through its origin.
   Eigen::Vector2d surface_velocity_G_mm_s = Eigen::Vector2d::Zero();
@@ -49,14 +54,15 @@ struct PixelBox {
   PixelBox grown(int r, int width_px, int height_px) const;
 };
 
-/// Rasterises the penetration max(0, -z), capped at gel_thickness_mm, over the grid: the deepest
+/// Rasterises the penetration max(0, lift - z), capped at gel_thickness_mm, over the grid: the deepest
 /// surface wins at each pixel (the near face of a closed object). Writes depth_mm (pixels(), reset
 /// to 0 inside the previous box `box` first) and, where depth > 0, the interpolated per-vertex shear
-/// into shear_x_mm / shear_y_mm (only when input.shear_G_mm is given). Triangles entirely at z >= 0
-/// are skipped. Returns, in `box`, the pixels with depth > 0.
+/// into shear_x_mm / shear_y_mm (only when input.shear_G_mm is given). Triangles entirely at
+/// z >= lift are skipped. Returns, in `box`, the pixels with depth > 0. lift 0 is the surface's own
+/// penetration; a positive lift also reaches the surface up to that gap (for carryLoadOnWinklerGel).
 void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& input, double gel_thickness_mm,
                           std::vector<float>& depth_mm, std::vector<float>& shear_x_mm, std::vector<float>& shear_y_mm,
-                          PixelBox& box);
+                          PixelBox& box, double lift_mm = 0);
 
 /// Separable Gaussian blur of a single-channel image in place, restricted to `roi` grown by the
 /// kernel radius (3 sigma); pixels outside that are untouched. sigma_px <= 0 does nothing.

@@ -1,0 +1,120 @@
+// The gel under a known load (sensors/winkler_gel.h) against the Winkler foundation's closed forms:
+// a flat punch sinks uniformly by F / (k A); a sphere of radius R sinks by delta = sqrt(F / (pi R k))
+// with contact radius sqrt(2 R delta) (paraboloid gap, exact for delta << R). And the GelSight
+// pipeline, reading only the image, follows the load it is given.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+#include "sensors/gelsight_model.h"
+#include "sensors/winkler_gel.h"
+
+using namespace twin;
+
+namespace {
+
+constexpr double kK = 0.05;  // N/mm^3: the default gel, 0.2 MPa / 4 mm
+
+// The gel depth under `load_N` of a surface whose gap to the gel is gap(x, y) (mm).
+struct Pressed {
+  std::vector<float> depth;
+  PixelBox box;
+  double delta = 0;
+};
+Pressed press(const TactileGrid& g, const std::function<double(double, double)>& gap, double load_N, double reach = 4) {
+  const double hx = 0.5 * g.widthMm(), hy = 0.5 * g.heightMm();
+  TactileContactInput in = makeHeightFieldMesh(gap, -hx, hx, -hy, hy, 321, 241);
+  Pressed out;
+  std::vector<float> sx, sy, scratch;
+  rasterizeIndentation(g, in, 2 * reach, out.depth, sx, sy, out.box, reach);
+  out.delta = carryLoadOnWinklerGel(out.depth, g.width_px, out.box, reach, reach, load_N, kK, g.mm_per_px * g.mm_per_px, scratch);
+  return out;
+}
+
+double integralMm3(const TactileGrid& g, const std::vector<float>& d) {
+  double s = 0;
+  for (float x : d) s += x;
+  return s * g.mm_per_px * g.mm_per_px;
+}
+
+}  // namespace
+
+TEST(WinklerGel, FlatPunchSinksUniformlyByLoadOverKTimesArea) {
+  const TactileGrid g;
+  const double half = 3.0;  // a 6 x 6 mm flat face; everything else 20 mm away (beyond its reach)
+  for (double F : {0.2, 1.0, 3.0}) {
+    const Pressed p = press(g, [&](double x, double y) { return std::abs(x) < half && std::abs(y) < half ? 0.0 : 20.0; }, F);
+    double area = 0, dmin = 1e9, dmax = 0;
+    for (float d : p.depth)
+      if (d > 0) area += g.mm_per_px * g.mm_per_px, dmin = std::min<double>(dmin, d), dmax = std::max<double>(dmax, d);
+    EXPECT_NEAR(kK * integralMm3(g, p.depth), F, 1e-4 * F);
+    EXPECT_NEAR(dmax, F / (kK * area), 1e-4) << F;
+    EXPECT_NEAR(dmin, dmax, 1e-5) << "a flat punch presses evenly";
+    EXPECT_NEAR(p.delta, dmax, 1e-5);
+  }
+}
+
+TEST(WinklerGel, SphereSinksAndSpreadsAsTheClosedForm) {
+  const TactileGrid g;
+  const double R = 30;
+  for (double F : {0.25, 1.0, 2.0}) {
+    const Pressed p = press(g, [&](double x, double y) { return (x * x + y * y) / (2 * R); }, F);
+    const double delta = std::sqrt(F / (M_PI * R * kK)), a = std::sqrt(2 * R * delta);
+    double area = 0, dmax = 0;
+    for (float d : p.depth)
+      if (d > 0) area += g.mm_per_px * g.mm_per_px, dmax = std::max<double>(dmax, d);
+    const double a_measured = std::sqrt(area / M_PI);
+    std::printf("F %.2f N: delta %.4f (closed form %.4f) mm, contact radius %.3f (%.3f) mm\n", F, p.delta, delta, a_measured, a);
+    EXPECT_NEAR(kK * integralMm3(g, p.depth), F, 1e-4 * F);
+    EXPECT_NEAR(p.delta / delta, 1.0, 0.01) << F;
+    EXPECT_NEAR(dmax / delta, 1.0, 0.01) << F;
+    EXPECT_NEAR(a_measured / a, 1.0, 0.02) << F;
+  }
+}
+
+TEST(WinklerGel, LoadBeyondReachDeepensEvenlyAndNoLoadClears) {
+  const TactileGrid g;
+  // Within reach only a 2 x 2 mm face: 10 N would need 50 mm of gel, far past the 4 mm reach.
+  const auto gap = [](double x, double y) { return std::abs(x) < 1 && std::abs(y) < 1 ? 0.0 : 20.0; };
+  const Pressed p = press(g, gap, 10.0, 4.0);
+  double dmax = 0;
+  for (float d : p.depth) dmax = std::max<double>(dmax, d);
+  EXPECT_FLOAT_EQ(static_cast<float>(dmax), 4.f) << "capped at the gel's thickness";
+  EXPECT_GT(p.delta, 4.0);
+  const Pressed none = press(g, gap, 0.0);
+  EXPECT_TRUE(none.box.empty());
+  EXPECT_EQ(*std::max_element(none.depth.begin(), none.depth.end()), 0.f);
+}
+
+TEST(WinklerGel, GelSightUnderAGivenLoadCarriesItAndItsEstimateFollowsIt) {
+  // A 30 mm radius surface (a ball, a fruit) over the pad, given the simulated force: the gel's
+  // depth integral times k is the load exactly; the image pipeline's estimate is measured against it.
+  const double R = 30;
+  TactileContactInput in = makeHeightFieldMesh([&](double x, double y) { return (x * x + y * y) / (2 * R); }, -12, 12,
+                                               -12, 12, 121, 121);
+  const GelSightParams params;
+  const double A_px = params.grid.mm_per_px * params.grid.mm_per_px;
+  for (double F : {0.5, 1.0, 2.0, 5.0}) {
+    GelSightModel pad(params, Rng(41));
+    in.normal_load_N = F;
+    TactileMsg m;
+    for (TimeUs t : {0, 33'000}) m = pad.sense(t, in);
+    const double truth = kK * integralMm3(params.grid, pad.truth().depth_mm);
+    double spread = 0;
+    for (float d : pad.truth().gel_depth_mm) spread += d;
+    std::printf("load %.1f N: gel carries %.4f N (after spreading %.4f), estimate %.3f N, area %.1f mm2\n", F, truth,
+                kK * spread * A_px, m.normal_force_estimate_N, m.contact_area_mm2);
+    EXPECT_NEAR(truth, F, 1e-4 * F);
+    EXPECT_NEAR(kK * spread * A_px, F, 1e-3 * F) << "spreading keeps the volume";
+    ASSERT_TRUE(m.in_contact);
+    // Measured 1.04, 1.01, 0.97 and 0.89: at 5 N the rim's slopes begin to saturate the shading.
+    EXPECT_NEAR(m.normal_force_estimate_N / F, 1.0, F <= 2.0 ? 0.08 : 0.2) << F;
+  }
+  // No load, no imprint, whatever the surface's shape.
+  GelSightModel pad(params, Rng(41));
+  in.normal_load_N = 0;
+  EXPECT_FALSE(pad.sense(0, in).in_contact);
+}
