@@ -1,5 +1,6 @@
 #include "sensors/rig/pad_contact_input.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -14,13 +15,10 @@ constexpr double kDepthWindow_mm = 6.0;
 constexpr int kRefinement = 4;                    // 16 curved sub-triangles per facet
 }  // namespace
 
-PadContactInput::PadContactInput(const GraspScene& scene, int finger, double k_gel_N_per_mm3)
-    : finger_(finger), k_gel_(k_gel_N_per_mm3) {
-  const auto& s = scene.world().settings();
-  // Nodes rest one soft margin off a collider, and a convex-hull pad is itself inflated by its margin.
-  contact_offset_mm_ = (s.soft_margin_m + 2 * s.rigid_margin_m) * 1e3;
-  tributary_area_m2_ = surfaceTributaryAreas(scene.object().restMesh());
+PadContactInput::PadContactInput(const GraspScene& scene, int finger, const TactileGrid& field)
+    : finger_(finger), field_half_width_mm_(0.5 * field.widthMm()), field_half_height_mm_(0.5 * field.heightMm()) {
   const std::size_t n = static_cast<std::size_t>(scene.object().nodeCount());
+  node_load_N_.assign(n, -1.0);
   first_contact_G_mm_.assign(n, Eigen::Vector2f::Constant(std::numeric_limits<float>::quiet_NaN()));
   input_index_.assign(n, -1);
 }
@@ -42,14 +40,30 @@ Eigen::Isometry3d PadContactInput::padFrame(const GraspScene& scene) const {
 
 const TactileContactInput& PadContactInput::build(const GraspScene& scene) {
   const SoftBody& body = scene.object();
-  const Eigen::Isometry3d X_GW = padFrame(scene).inverse();
-  // Pressure (N/mm^2) of every node the pad touches in the last step.
-  std::vector<double> pressure(static_cast<std::size_t>(body.nodeCount()), -1.0);
+  const Eigen::Isometry3d X_WG = padFrame(scene);
+  const Eigen::Isometry3d X_GW = X_WG.inverse();
+  const Eigen::Vector3d n_W = X_WG.linear().col(2);
+  // Each node's normal force from this pad in the last step (a node may have several contacts).
+  std::fill(node_load_N_.begin(), node_load_N_.end(), -1.0);
   for (const auto& c : scene.world().nodeContacts()) {
     if (c.collider != scene.pad(finger_)) continue;
-    const double area_mm2 = tributary_area_m2_[static_cast<std::size_t>(c.node)] * 1e6;
-    if (area_mm2 > 0) pressure[static_cast<std::size_t>(c.node)] = std::max(0.0, c.force_W.dot(c.normal_W)) / area_mm2;
+    double& f = node_load_N_[static_cast<std::size_t>(c.node)];
+    f = std::max(0.0, f) + std::max(0.0, c.force_W.dot(n_W));
   }
+  // The pad face as the simulation realises it: the mean plane of the touching nodes. The gel's
+  // load: the touching nodes inside its field (the pad is larger than the gel).
+  double face_sum = 0, load = 0;
+  int touching = 0;
+  for (std::size_t k = 0; k < node_load_N_.size(); ++k) {
+    if (node_load_N_[k] < 0) continue;
+    const Eigen::Vector3d p = X_GW * body.nodePosition(static_cast<int>(k)) * 1e3;
+    face_sum += p.z();
+    ++touching;
+    if (std::abs(p.x()) < field_half_width_mm_ && std::abs(p.y()) < field_half_height_mm_) load += node_load_N_[k];
+  }
+  const double face_mm = touching > 0 ? face_sum / touching : 0.0;
+  input_.normal_load_N = std::max(0.0, load);
+
   input_.vertices_G_mm.clear();
   input_.triangles.clear();
   input_.shear_G_mm.clear();
@@ -58,12 +72,10 @@ const TactileContactInput& PadContactInput::build(const GraspScene& scene) {
     int& idx = input_index_[static_cast<std::size_t>(node)];
     if (idx >= 0) return idx;
     const Eigen::Vector3d p = X_GW * body.nodePosition(node) * 1e3;
-    const double prs = pressure[static_cast<std::size_t>(node)];
-    Eigen::Vector3f v(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
+    const Eigen::Vector3f v(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z() - face_mm));
     Eigen::Vector2f shear = Eigen::Vector2f::Zero();
     Eigen::Vector2f& first = first_contact_G_mm_[static_cast<std::size_t>(node)];
-    if (prs >= 0) {
-      v.z() = static_cast<float>(p.z() - contact_offset_mm_ - prs / k_gel_);
+    if (node_load_N_[static_cast<std::size_t>(node)] >= 0) {
       if (std::isnan(first.x())) first = v.head<2>();
       shear = v.head<2>() - first;
     } else {
@@ -79,7 +91,7 @@ const TactileContactInput& PadContactInput::build(const GraspScene& scene) {
     for (int k = 0; k < 3 && !near; ++k) {
       const Eigen::Vector3d p = X_GW * body.nodePosition(f[k]) * 1e3;
       near = std::abs(p.x()) < kFieldHalfExtent_mm && std::abs(p.y()) < kFieldHalfExtent_mm &&
-             p.z() < kDepthWindow_mm && p.z() > -kDepthWindow_mm;
+             p.z() - face_mm < kDepthWindow_mm && p.z() - face_mm > -kDepthWindow_mm;
     }
     if (near) input_.triangles.emplace_back(vertex(f[0]), vertex(f[1]), vertex(f[2]));
   }

@@ -1,13 +1,18 @@
 #pragma once
 // What a GelSight pad sees of the object: the deformable's surface triangles near the pad, in the
 // pad frame G (docs/sensors.md): x along the pad width, y along its height, z the gel's outward
-// normal pointing into the object, gel surface at z = 0, object points with z < 0 indent the gel.
+// normal pointing into the object, gel surface at z = 0.
 //
-// The simulated pad is rigid and Bullet keeps contacting nodes one contact offset (margins) off
-// its surface, so the gel's own compression is modelled in series: at each contacting node the gel
-// is indented by p / k_gel (p the node's contact pressure, k_gel = E_gel / thickness), and the
-// contact offset is removed. Non-contacting surface points keep their true distance. The facets
-// are then refined into curved PN triangles (sensors/rig/pn_triangles.h).
+// The simulated pad is rigid, its contact is resolved at the object's few surface nodes, and
+// Bullet keeps those nodes some margin off (or into) the pad. So the input carries the two things
+// the simulation does know, and leaves the gel's own compression to the model in series
+// (sensors/winkler_gel.h):
+// - the object's shape, as its gap to the pad face (taken as the mean plane of the nodes touching
+//   this pad), refined into curved PN triangles (sensors/rig/pn_triangles.h). Between touching
+//   nodes the curved patches round the facets as the undeformed shape would, so they may dip below
+//   the face: the gel is pressed by that shape, as if the object were rigid at the gel's scale;
+// - the normal load: the simulated contact forces of the touching nodes inside the gel's field,
+//   along the gel's normal (the pad is larger than the gel).
 #include <Eigen/Geometry>
 #include <vector>
 
@@ -19,8 +24,8 @@ class GraspScene;
 
 class PadContactInput {
  public:
-  /// finger 0 = left, 1 = right. k_gel_N_per_mm3 = gel modulus / thickness.
-  PadContactInput(const GraspScene& scene, int finger, double k_gel_N_per_mm3);
+  /// finger 0 = left, 1 = right; field: the gel's sensing area (its grid), centred on G's origin.
+  PadContactInput(const GraspScene& scene, int finger, const TactileGrid& field);
   /// The pad frame X_WG now.
   Eigen::Isometry3d padFrame(const GraspScene& scene) const;
   /// The contact input at the scene's current state (call at most once per physics step: it also
@@ -29,9 +34,8 @@ class PadContactInput {
 
  private:
   int finger_;
-  double k_gel_;
-  double contact_offset_mm_;
-  std::vector<double> tributary_area_m2_;
+  double field_half_width_mm_, field_half_height_mm_;
+  std::vector<double> node_load_N_;                  // per node: normal force from this pad, < 0 = no contact
   std::vector<Eigen::Vector2f> first_contact_G_mm_;  // per node; NaN when not in contact
   std::vector<int> input_index_;                     // node -> vertex in input_ (-1: not included)
   TactileContactInput input_;

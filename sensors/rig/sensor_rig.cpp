@@ -43,8 +43,7 @@ SensorRig::~SensorRig() {
 
 void SensorRig::start(const GraspScene& scene) {
   wrench_ = std::make_unique<SceneWrench>(scene);
-  const double k_gel = defaultNormalForceK(settings_.gelsight.gel);
-  for (int f = 0; f < 2; ++f) pad_inputs_[f] = std::make_unique<PadContactInput>(scene, f, k_gel);
+  for (int f = 0; f < 2; ++f) pad_inputs_[f] = std::make_unique<PadContactInput>(scene, f, settings_.gelsight.grid);
   if (camera_) render_ = std::make_unique<SceneRender>(scene);
 }
 

@@ -3,7 +3,10 @@
 // wrist F/T reads the gripper's weight, and the pads see the grasped object (and only then).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "core/config.h"
@@ -51,8 +54,6 @@ struct HomeScene {
   Vector6d q = ScriptedGrasp(scene.kinematics(), scenario.grasp, scene.objectStartPose()).homeConfiguration();
   HomeScene() { scene.robot().setArmState(q); }
 };
-
-}  // namespace
 
 TEST(SensorRig, FirstMessageReflectingAChangeArrivesExactlyAtCapturePlusLatency) {
   HomeScene home;
@@ -171,7 +172,33 @@ TEST(SensorRig, WristSensorReadsTheGrippersWeightAtRest) {
   EXPECT_LT(mean.head<2>().norm(), 0.1);
 }
 
-TEST(SensorRig, PadsSeeTheGraspedBallDuringTheHoldAndNothingBeforeContact) {
+/// The pads' simulated contact force (N) per trace row: {t_s, left, right}.
+std::vector<std::array<double, 3>> padForcesFromTrace(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell);
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(it, names.end()) << name;
+    return static_cast<std::size_t>(it - names.begin());
+  };
+  const std::size_t ct = column("t_s"), cl = column("pad_force_l_N"), cr = column("pad_force_r_N");
+  std::vector<std::array<double, 3>> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (cells.size() == names.size()) rows.push_back({std::stod(cells[ct]), std::stod(cells[cl]), std::stod(cells[cr])});
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST(SensorRig, PadsReadTheGraspedBallAndItsForceDuringTheHoldAndNothingBeforeContact) {
   Scenario scenario = loadScenario(kDefault);
   scenario.grasp.hold_s = 0.5;
   Recorder rec;
@@ -196,6 +223,30 @@ TEST(SensorRig, PadsSeeTheGraspedBallDuringTheHoldAndNothingBeforeContact) {
   for (int f = 0; f < 2; ++f) {
     ASSERT_GT(hold_frames[f], 5);
     EXPECT_EQ(holding[f], hold_frames[f]) << "pad " << f;
+  }
+  // The pipeline's force estimate (from the image alone) against the pad's simulated contact force
+  // at the capture tick. The gel carries exactly that force (sensors/winkler_gel.h); what is left is
+  // the image pipeline's own error: measured 0.85-0.87 on this ball.
+  const auto forces = padForcesFromTrace(trace.str());
+  ASSERT_FALSE(forces.empty());
+  std::vector<double> ratio[2];
+  for (const auto& m : rec.tactile) {
+    const double t = toSeconds(m.m.capture_us);
+    if (t <= hold_start || t >= hold_start + scenario.grasp.hold_s) continue;
+    const auto row = std::min_element(forces.begin(), forces.end(),
+                                      [&](const auto& a, const auto& b) { return std::abs(a[0] - t) < std::abs(b[0] - t); });
+    const double truth = (*row)[1 + m.m.finger];
+    ASSERT_GT(truth, 0.5) << "pad " << m.m.finger << " at " << t << " s";
+    ratio[m.m.finger].push_back(m.m.normal_force_estimate_N / truth);
+  }
+  for (int f = 0; f < 2; ++f) {
+    ASSERT_FALSE(ratio[f].empty());
+    std::sort(ratio[f].begin(), ratio[f].end());
+    const double median = ratio[f][ratio[f].size() / 2];
+    std::printf("pad %d: estimate / simulated force, median %.3f (%.3f to %.3f) over %zu frames\n", f, median,
+                ratio[f].front(), ratio[f].back(), ratio[f].size());
+    EXPECT_GT(median, 0.75) << "pad " << f;
+    EXPECT_LT(median, 1.25) << "pad " << f;
   }
 }
 
