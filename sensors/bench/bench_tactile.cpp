@@ -1,5 +1,6 @@
 // Frame cost of the tactile pads: two GelSight pads (left and right) sensing a 20 mm sphere
-// pressed 0.6 mm with a 0.2 mm shear, plus the same frame with no contact; prints the median and
+// pressed 0.6 mm with a 0.2 mm shear, the same press given as its load (the rig's mode in a
+// grasp), and a frame with no contact; prints the median and
 // 90th percentile ms per frame for both pads together. Usage: twin_bench_tactile [frames]
 #include <algorithm>
 #include <chrono>
@@ -43,9 +44,15 @@ int main(int argc, char** argv) {
   Rng rng(7);
   GelSightModel left(p, rng.substream("tactile_left"), 0), right(p, rng.substream("tactile_right"), 1);
   const TactileContactInput contact = sphereMesh(10.0, 0.6, 0.0, Eigen::Vector2f(0.2f, 0.0f));
+  // The same press as the rig gives it in a grasp: the sphere's shape touching at z = 0, under the
+  // load that sinks a Winkler gel 0.6 mm into it (pi R k d^2), so the mode's own cost shows.
+  TactileContactInput loaded = sphereMesh(10.0, 0.0, 0.0, Eigen::Vector2f(0.2f, 0.0f));
+  loaded.normal_load_N = M_PI * 10.0 * defaultNormalForceK(p.gel) * 0.6 * 0.6;
   const TactileContactInput none;
   TimeUs t = 0;
-  for (const auto* in : {&contact, &none}) {
+  const auto name = [&](const TactileContactInput* in) { return in == &contact ? "sphere" : in == &loaded ? "sphere, as its load" : "none"; };
+  const TactileContactInput* const cases[] = {&contact, &loaded, &none};
+  for (const TactileContactInput* in : cases) {
     std::vector<double> ms;
     for (int k = 0; k < frames; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
@@ -54,12 +61,11 @@ int main(int argc, char** argv) {
       const auto t1 = std::chrono::steady_clock::now();
       ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
       if (k == 0)
-        std::printf("%s: in_contact %d/%d area %.2f mm2 force %.3f N, %zu triangles\n", in == &contact ? "sphere" : "none",
+        std::printf("%s: in_contact %d/%d area %.2f mm2 force %.3f N, %zu triangles\n", name(in),
                     a.in_contact, b.in_contact, a.contact_area_mm2, a.normal_force_estimate_N, in->triangles.size());
       t += 33'000;
     }
-    std::printf("%s: both pads %dx%d: median %.3f ms, p90 %.3f ms per frame (%d frames)\n",
-                in == &contact ? "sphere" : "none", p.grid.width_px, p.grid.height_px, median(ms), pct90(ms), frames);
+    std::printf("%s: both pads %dx%d: median %.3f ms, p90 %.3f ms per frame (%d frames)\n", name(in), p.grid.width_px, p.grid.height_px, median(ms), pct90(ms), frames);
   }
   return 0;
 }
