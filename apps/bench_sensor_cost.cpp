@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/thread_time.h"
 #include "sim/episode.h"
 #include "sim/scenario.h"
 
@@ -51,6 +52,25 @@ std::string pairedOverhead(const std::vector<double>& base, const std::vector<do
   return buf;
 }
 
+/// Runs one episode and adds where the physics thread's time went (when the kernel reports it).
+struct PhysicsThreadSpans {
+  std::vector<double> on_cpu_s, waiting_core_s, blocked_s;
+  template <class Run>
+  double time(Run run) {
+    const auto t0 = currentThreadTime();
+    const auto w0 = std::chrono::steady_clock::now();
+    run();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    const auto t1 = currentThreadTime();
+    if (t0 && t1) {
+      on_cpu_s.push_back(t1->on_cpu_s - t0->on_cpu_s);
+      waiting_core_s.push_back(t1->waiting_core_s - t0->waiting_core_s);
+      blocked_s.push_back(std::max(0.0, wall - on_cpu_s.back() - waiting_core_s.back()));
+    }
+    return wall;
+  }
+};
+
 }  // namespace
 
 void benchSensorCost(const std::string& scenario_path, int repeats) {
@@ -63,15 +83,16 @@ void benchSensorCost(const std::string& scenario_path, int repeats) {
   long messages = 0;
   int frames = 0;
   std::string renderer;
+  PhysicsThreadSpans spans_off, spans_on;
   for (int r = 0; r < repeats; ++r) {
     std::ostringstream trace;
-    off.push_back(runScriptedEpisode(s, trace).wall_time_s);
+    spans_off.time([&] { off.push_back(runScriptedEpisode(s, trace).wall_time_s); });
     {
       std::ostringstream t;
       CountingSink sink;
       SensorRig rig(settings, s.seed, sink);
       renderer = rig.rendererName();
-      on.push_back(runScriptedEpisode(s, t, nullptr, &rig).wall_time_s);
+      spans_on.time([&] { on.push_back(runScriptedEpisode(s, t, nullptr, &rig).wall_time_s); });
       messages = sink.messages;
     }
     {
@@ -100,6 +121,14 @@ void benchSensorCost(const std::string& scenario_path, int repeats) {
               pairedOverhead(off, on).c_str());
   std::printf("| sensors + --dump (%d images, PNG on a worker thread) | %.2f | %s |\n", frames, with_dump,
               pairedOverhead(off, dumped).c_str());
+  if (!spans_on.on_cpu_s.empty() && !spans_off.on_cpu_s.empty()) {
+    // Why the sensors cost what they cost: the physics thread either works (its own stepping plus
+    // sampling the sensors' inputs), waits for a core the workers hold, or waits for an image.
+    std::printf("\nPhysics thread, medians, s (Linux scheduler accounting): no sensors: on a core %.2f, waiting for a "
+                "core %.2f; all sensors: on a core %.2f, waiting for a core %.2f, waiting for sensor images %.2f.\n",
+                median(spans_off.on_cpu_s), median(spans_off.waiting_core_s), median(spans_on.on_cpu_s),
+                median(spans_on.waiting_core_s), median(spans_on.blocked_s));
+  }
 }
 #else
 void benchSensorCost(const std::string&, int) {
