@@ -37,8 +37,10 @@ struct TactileContactInput {
   std::vector<Eigen::Vector2f> shear_G_mm;
   /// Optional: the normal load on the gel's field (N), e.g. the simulated contact force. When given
   /// (>= 0), z is read as the surface's gap to the gel and the gel is indented under this load as a
-  /// Winkler layer (sensors/winkler_gel.h); the gap's sign is not a penetration then. When not
-  /// given (< 0), the gel's depth is the surface's own penetration max(0, -z): a press of known depth.
+  /// Winkler layer (sensors/winkler_gel.h): how deep it sinks follows from the load, so z needs
+  /// no offset correction, but only the surface within the gel's thickness of z = 0 can be pressed.
+  /// When not given (< 0), the gel's depth is the surface's own penetration max(0, -z): a press of
+  /// known depth.
   double normal_load_N = -1;
   /// Used when shear_G_mm is empty: the object's rigid in-plane motion over the pad, which the model
   /// integrates from the moment contact begins. Rotation is about G's z axis through its origin.

@@ -1,6 +1,7 @@
 #include "sensors/winkler_gel.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.h"
 
