@@ -145,7 +145,8 @@ double TactileFeatureExtractor::trackMarker(const Eigen::Vector2d& around, Eigen
 
 void TactileFeatureExtractor::setReferenceFrame(const std::vector<std::uint8_t>& rgb) {
   TWIN_DEMAND(static_cast<int>(rgb.size()) == grid_.pixels() * 3, "reference frame size");
-  computeLumaRatio(rgb, estimateGain(rgb));
+  gain_ = estimateGain(rgb);
+  computeLumaRatio(rgb, gain_);
   const auto design = markerRestPositionsPx(grid_, optics_);
   rest_px_ = design;
   for (std::size_t m = 0; m < design.size(); ++m) rest_weight_[m] = trackMarker(design[m], rest_px_[m]);
@@ -155,7 +156,7 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
   const int W = grid_.width_px, H = grid_.height_px;
   TWIN_DEMAND(static_cast<int>(msg.rgb.size()) == W * H * 3, "tactile image size");
   const std::vector<std::uint8_t>& rgb = msg.rgb;
-  const Eigen::Vector3d gain = estimateGain(rgb);
+  const Eigen::Vector3d gain = gain_;
   diag.gain = gain;
   const int B = kBlock, bw = W / B, bh = H / B, nb = bw * bh;
   diag.block_px = B;

@@ -1,8 +1,11 @@
 #pragma once
 // What a real GelSight pipeline derives from the pad image, computed from the image alone (never
 // from the simulator's contact state):
-// - global gain: per-channel median of I / B over the field (robust to LED drift and dimming while
-//   the contact covers less than half of the field);
+// - global gain: per-channel median of I / B over the reference frame (no contact), as a real
+//   pipeline references each frame to its no-contact frame: it absorbs dimmed LEDs, and a press
+//   that brightens most of the field is still seen as one (a per-frame median took such a press
+//   for brighter LEDs: a broad flat face read 0.003-0.04 of its load). LEDs that change after the
+//   reference frame are not followed: a real pipeline must re-reference then too;
 // - contact mask: on 2 x 2 pixel blocks, mean over the block of sum_c |I_c - gain_c B_c| (DN) above a
 //   threshold; blocks with marker or dead pixels (luma ratio below dark_ratio), and their 4 neighbours, are excluded and
 //   take the majority of the valid blocks around their hole (one hole per marker); a 3 x 3 opening then removes isolated noise blocks;
@@ -88,6 +91,7 @@ class TactileFeatureExtractor {
   Eigen::Matrix3d Linv_;
   std::vector<Eigen::Vector2d> rest_px_;
   std::vector<double> rest_weight_;
+  Eigen::Vector3d gain_ = Eigen::Vector3d::Ones();  // of the reference frame
   // Scratch, sized once.
   std::vector<float> samples_, diff_, ratio_, row_, luma_ratio_;
   std::vector<int> valid_, holes_;

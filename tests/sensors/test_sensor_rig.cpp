@@ -226,7 +226,8 @@ TEST(SensorRig, PadsReadTheGraspedBallAndItsForceDuringTheHoldAndNothingBeforeCo
   }
   // The pipeline's force estimate (from the image alone) against the pad's simulated contact force
   // at the capture tick. The gel carries exactly that force (sensors/winkler_gel.h); what is left is
-  // the image pipeline's own error: measured 0.85-0.87 on this ball.
+  // the image pipeline's own error, that of an ideally calibrated pipeline: measured 1.00 on this
+  // ball (3.3 when the gel printed the nodes' pressures, 0.86 with a per-frame gain estimate).
   const auto forces = padForcesFromTrace(trace.str());
   ASSERT_FALSE(forces.empty());
   std::vector<double> ratio[2];
@@ -245,8 +246,8 @@ TEST(SensorRig, PadsReadTheGraspedBallAndItsForceDuringTheHoldAndNothingBeforeCo
     const double median = ratio[f][ratio[f].size() / 2];
     std::printf("pad %d: estimate / simulated force, median %.3f (%.3f to %.3f) over %zu frames\n", f, median,
                 ratio[f].front(), ratio[f].back(), ratio[f].size());
-    EXPECT_GT(median, 0.75) << "pad " << f;
-    EXPECT_LT(median, 1.25) << "pad " << f;
+    EXPECT_GT(median, 0.9) << "pad " << f;
+    EXPECT_LT(median, 1.1) << "pad " << f;
   }
 }
 

@@ -97,7 +97,7 @@ TEST(WinklerGel, GelSightUnderAGivenLoadCarriesItAndItsEstimateFollowsIt) {
                                                -12, 12, 121, 121);
   const GelSightParams params;
   const double A_px = params.grid.mm_per_px * params.grid.mm_per_px;
-  for (double F : {0.5, 1.0, 2.0, 5.0}) {
+  for (double F : {0.5, 1.0, 2.0, 5.0, 10.0}) {
     GelSightModel pad(params, Rng(41));
     in.normal_load_N = F;
     TactileMsg m;
@@ -110,11 +110,33 @@ TEST(WinklerGel, GelSightUnderAGivenLoadCarriesItAndItsEstimateFollowsIt) {
     EXPECT_NEAR(truth, F, 1e-4 * F);
     EXPECT_NEAR(kK * spread * A_px, F, 1e-3 * F) << "spreading keeps the volume";
     ASSERT_TRUE(m.in_contact);
-    // Measured 1.04, 1.01, 0.97 and 0.89: at 5 N the rim's slopes begin to saturate the shading.
-    EXPECT_NEAR(m.normal_force_estimate_N / F, 1.0, F <= 2.0 ? 0.08 : 0.2) << F;
+    // Measured 1.02, 1.01, 1.01, 1.01 and 0.99 (with a per-frame gain, 5 N read 0.89 and 10 N 0.56).
+    EXPECT_NEAR(m.normal_force_estimate_N / F, 1.0, 0.05) << F;
   }
   // No load, no imprint, whatever the surface's shape.
   GelSightModel pad(params, Rng(41));
   in.normal_load_N = 0;
   EXPECT_FALSE(pad.sense(0, in).in_contact);
+}
+
+TEST(WinklerGel, ABroadFlatFacePressingMostOfTheFieldIsReadAsItsLoad) {
+  // Flat over a 6 mm radius, then curving away with R 30 mm: from 2 N on it presses 250-309 mm2 of
+  // the 309 mm2 field almost evenly. The pipeline's gain comes from its reference frame, so a
+  // press that brightens most of the field is not mistaken for brighter LEDs.
+  const double R = 30, flat = 6;
+  TactileContactInput in = makeHeightFieldMesh(
+      [&](double x, double y) {
+        const double r = std::max(0.0, std::hypot(x, y) - flat);
+        return r * r / (2 * R);
+      },
+      -12, 12, -12, 12, 121, 121);
+  for (double F : {2.0, 5.0, 10.0}) {
+    GelSightModel pad(GelSightParams{}, Rng(43));
+    in.normal_load_N = F;
+    const TactileMsg m = pad.sense(0, in);
+    std::printf("flat face, load %.0f N: estimate %.3f N, area %.1f mm2\n", F, m.normal_force_estimate_N, m.contact_area_mm2);
+    // Measured 1.01, 1.00 and 1.00 (with a per-frame gain: 0.04, 0.01 and 0.003).
+    EXPECT_NEAR(m.normal_force_estimate_N / F, 1.0, 0.05) << F;
+    EXPECT_GT(m.contact_area_mm2, 240.0) << F;
+  }
 }
