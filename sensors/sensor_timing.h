@@ -22,7 +22,11 @@ struct SensorTiming {
   TimeUs fusion_latency_us = 8'000;    ///< attention-based fusion, 8 ms
   TimeUs controller_latency_us = 3'500;  ///< controller update to actuation, 3.5 ms
 
-  TimeUs ft_phase_us = 0, tactile_phase_us = 0, camera_phase_us = 0;
+  /// Sampling phases: a sensor captures when (t - phase) is a whole number of periods. The pads
+  /// capture half a frame after the camera (17 ms: whole 0.5 ms and 1 ms steps), as unsynchronised
+  /// sensors may, so that the images of the two, made off the physics thread, do not compete for
+  /// the same core in the same milliseconds (docs/sensors.md, "What the sensors cost in a grasp").
+  TimeUs ft_phase_us = 0, tactile_phase_us = 17'000, camera_phase_us = 0;
 
   static double rateHz(TimeUs period_us) { return 1e6 / static_cast<double>(period_us); }
   /// Scene change to first reacting actuation along the slowest (camera) path:
