@@ -1,7 +1,7 @@
 #pragma once
 // YAML for SensorTiming. Schema (every key optional; absent = the default in sensor_timing.h):
 //   ft:         {rate_Hz: 2000 | period_us: 500, latency_ms: 4, phase_us: 0}
-//   tactile:    {rate_Hz | period_us, latency_ms, phase_us}
+//   tactile:    {rate_Hz | period_us, latency_ms, phase_us: 17000 (half a frame after the camera)}
 //   camera:     {rate_Hz | period_us, latency_ms, phase_us}
 //   controller: {rate_Hz | period_us, latency_ms}
 //   fusion:     {latency_ms}
