@@ -50,13 +50,16 @@ const TactileContactInput& PadContactInput::build(const GraspScene& scene) {
     double& f = node_load_N_[static_cast<std::size_t>(c.node)];
     f = std::max(0.0, f) + std::max(0.0, c.force_W.dot(n_W));
   }
+  // Every node in G (mm) once: the face, the load and the window below all read them.
+  nodes_G_mm_.resize(node_load_N_.size());
+  for (std::size_t k = 0; k < nodes_G_mm_.size(); ++k) nodes_G_mm_[k] = X_GW * body.nodePosition(static_cast<int>(k)) * 1e3;
   // The pad face as the simulation realises it: the mean plane of the touching nodes. The gel's
   // load: the touching nodes inside its field (the pad is larger than the gel).
   double face_sum = 0, load = 0;
   int touching = 0;
   for (std::size_t k = 0; k < node_load_N_.size(); ++k) {
     if (node_load_N_[k] < 0) continue;
-    const Eigen::Vector3d p = X_GW * body.nodePosition(static_cast<int>(k)) * 1e3;
+    const Eigen::Vector3d& p = nodes_G_mm_[k];
     face_sum += p.z();
     ++touching;
     if (std::abs(p.x()) < field_half_width_mm_ && std::abs(p.y()) < field_half_height_mm_) load += node_load_N_[k];
@@ -71,7 +74,7 @@ const TactileContactInput& PadContactInput::build(const GraspScene& scene) {
   const auto vertex = [&](int node) {
     int& idx = input_index_[static_cast<std::size_t>(node)];
     if (idx >= 0) return idx;
-    const Eigen::Vector3d p = X_GW * body.nodePosition(node) * 1e3;
+    const Eigen::Vector3d& p = nodes_G_mm_[static_cast<std::size_t>(node)];
     const Eigen::Vector3f v(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z() - face_mm));
     Eigen::Vector2f shear = Eigen::Vector2f::Zero();
     Eigen::Vector2f& first = first_contact_G_mm_[static_cast<std::size_t>(node)];
@@ -89,7 +92,7 @@ const TactileContactInput& PadContactInput::build(const GraspScene& scene) {
   for (const auto& f : body.restMesh().surface) {
     bool near = false;
     for (int k = 0; k < 3 && !near; ++k) {
-      const Eigen::Vector3d p = X_GW * body.nodePosition(f[k]) * 1e3;
+      const Eigen::Vector3d& p = nodes_G_mm_[static_cast<std::size_t>(f[k])];
       near = std::abs(p.x()) < kFieldHalfExtent_mm && std::abs(p.y()) < kFieldHalfExtent_mm &&
              p.z() - face_mm < kDepthWindow_mm && p.z() - face_mm > -kDepthWindow_mm;
     }

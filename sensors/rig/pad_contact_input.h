@@ -36,6 +36,7 @@ class PadContactInput {
   int finger_;
   double field_half_width_mm_, field_half_height_mm_;
   std::vector<double> node_load_N_;                  // per node: normal force from this pad, < 0 = no contact
+  std::vector<Eigen::Vector3d> nodes_G_mm_;          // per node: position in G at this build
   std::vector<Eigen::Vector2f> first_contact_G_mm_;  // per node; NaN when not in contact
   std::vector<int> input_index_;                     // node -> vertex in input_ (-1: not included)
   TactileContactInput input_;
