@@ -174,12 +174,16 @@ TEST(SensorRig, WristSensorReadsTheGrippersWeightAtRest) {
 
 /// The pads' simulated contact force (N) per trace row: {t_s, left, right}.
 std::vector<std::array<double, 3>> padForcesFromTrace(const std::string& csv) {
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    return cells;
+  };
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream header(line);
-  for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell);
+  const std::vector<std::string> names = split(line);
   const auto column = [&](const std::string& name) {
     const auto it = std::find(names.begin(), names.end(), name);
     EXPECT_NE(it, names.end()) << name;
@@ -188,9 +192,7 @@ std::vector<std::array<double, 3>> padForcesFromTrace(const std::string& csv) {
   const std::size_t ct = column("t_s"), cl = column("pad_force_l_N"), cr = column("pad_force_r_N");
   std::vector<std::array<double, 3>> rows;
   while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    const std::vector<std::string> cells = split(line);
     if (cells.size() == names.size()) rows.push_back({std::stod(cells[ct]), std::stod(cells[cl]), std::stod(cells[cr])});
   }
   return rows;
