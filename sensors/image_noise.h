@@ -13,6 +13,10 @@ namespace twin {
 
 /// out[j] = clamp(round(clean[j] + sigma * n_j), 0, 255) for j < count, n_j unit-variance noise
 /// drawn from `seed`; sigma <= 0 quantises without noise.
+/// Runs the lanes in AVX2 registers where the CPU has them, else quantiseWithNoisePortable.
 void quantiseWithNoise(const float* clean, std::uint8_t* out, int count, float sigma, std::uint64_t seed);
+
+/// The same bytes without explicit vector code: the reference the AVX2 path is tested against.
+void quantiseWithNoisePortable(const float* clean, std::uint8_t* out, int count, float sigma, std::uint64_t seed);
 
 }  // namespace twin
