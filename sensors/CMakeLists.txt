@@ -9,7 +9,7 @@ add_library(twin_sensors ${TWIN_SENSORS_SOURCES})
 # The tactile pads' per-pixel loops (2 x 76,800 pixels at 30 Hz) are written for the vectoriser,
 # which GCC runs fully only at -O3 (and, for loops with a square root, only without errno: nothing
 # here reads errno); the rest of the project stays at the build type's level.
-set_source_files_properties(image_noise.cpp tactile_features.cpp tactile_heightmap.cpp tactile_render.cpp gelsight_model.cpp
+set_source_files_properties(image_noise.cpp tactile_block_mask.cpp tactile_features.cpp tactile_heightmap.cpp tactile_render.cpp gelsight_model.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3;-fno-math-errno>")
 target_include_directories(twin_sensors PUBLIC ${CMAKE_SOURCE_DIR})
 # Only twin_core: the camera takes its scene as plain data (RenderScene) and no sensor source here

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "sensors/tactile_block_mask.h"
 #include "sensors/vector_clones.h"
 
 namespace twin {
@@ -164,13 +165,11 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
   diag.blocks_h = bh;
   diff_.assign(nb, 0.f);
   ratio_.assign(static_cast<std::size_t>(nb) * 3, 0.f);
-  valid_.assign(nb, 0);
   const float ig[3] = {static_cast<float>(1.0 / gain[0]), static_cast<float>(1.0 / gain[1]), static_cast<float>(1.0 / gain[2])};
   const float dark = static_cast<float>(params_.dark_ratio);
 
-  // One pass over the pixels, accumulated per 2 x 2 block. A block holding a dark pixel (marker,
-  // dead pixel) is left out, and so are its 4 neighbours: a marker's anti-aliased rim is neither
-  // marker nor gel, and would read as contact.
+  // One pass over the pixels, accumulated per 2 x 2 block; blocks with a dark pixel, and their
+  // neighbours, carry no photometric data (markValidBlocks).
   dark_.assign(nb, 0);
   // Per value, per pixel, then per block. The luma ratio is kept for the marker tracker.
   const int Wb = bw * B, n3 = 3 * Wb;
@@ -197,61 +196,12 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
   }
   // Columns and rows outside the whole blocks are not in the pass; the tracker may still read them.
   if (Wb < W || bh * B < H) computeLumaRatio(rgb, gain);
-  for (int by = 0; by < bh; ++by)
-    for (int bx = 0; bx < bw; ++bx) {
-      const int k = by * bw + bx;
-      const bool near_dark = dark_[k] || (bx > 0 && dark_[k - 1]) || (bx + 1 < bw && dark_[k + 1]) ||
-                             (by > 0 && dark_[k - bw]) || (by + 1 < bh && dark_[k + bw]);
-      valid_[k] = near_dark ? 0 : B * B;
-    }
-  raw_.assign(nb, 0);
-  const float thr = static_cast<float>(params_.contact_threshold_dn);
-  for (int k = 0; k < nb; ++k)
-    if (valid_[k] > 0 && diff_[k] / valid_[k] > thr) raw_[k] = 1;
-  // Blocks fully covered by a marker or dead pixels have no photometric data. Each connected hole
-  // (one marker, typically) is filled as a whole when most of the valid blocks around it are in
-  // contact, so a marker inside a patch does not punch a hole and one on its rim does not grow it.
-  tmp_ = raw_;
-  seen_.assign(nb, 0);
-  for (int start = 0; start < nb; ++start) {
-    if (valid_[start] != 0 || seen_[start]) continue;
-    holes_.clear();
-    holes_.push_back(start);
-    seen_[start] = 1;
-    int ring_on = 0, ring_all = 0;
-    for (std::size_t h = 0; h < holes_.size(); ++h) {
-      const int k = holes_[h], bx = k % bw, by = k / bw;
-      const int nbr[4] = {bx > 0 ? k - 1 : -1, bx + 1 < bw ? k + 1 : -1, by > 0 ? k - bw : -1, by + 1 < bh ? k + bw : -1};
-      for (int q : nbr) {
-        if (q < 0) continue;
-        if (valid_[q] == 0) {
-          if (!seen_[q]) {
-            seen_[q] = 1;
-            holes_.push_back(q);
-          }
-        } else {
-          ++ring_all;
-          ring_on += raw_[q];
-        }
-      }
-    }
-    if (2 * ring_on > ring_all)
-      for (int k : holes_) tmp_[k] = 1;
-  }
-  // Opening with a 3 x 3 cross: isolated noise blocks go, contact patches keep their size.
-  auto morph = [&](const std::vector<std::uint8_t>& in, std::vector<std::uint8_t>& out, bool erode) {
-    out.assign(nb, 0);
-    for (int by = 0; by < bh; ++by)
-      for (int bx = 0; bx < bw; ++bx) {
-        const int k = by * bw + bx;
-        const bool l = bx > 0 ? in[k - 1] : in[k], r = bx + 1 < bw ? in[k + 1] : in[k];
-        const bool t = by > 0 ? in[k - bw] : in[k], d = by + 1 < bh ? in[k + bw] : in[k];
-        out[k] = erode ? (in[k] && l && r && t && d) : (in[k] || l || r || t || d);
-      }
-  };
-  morph(tmp_, raw_, true);
+  valid_.resize(nb);
+  markValidBlocks(dark_.data(), bw, bh, mask_scratch_, valid_.data());
   std::vector<std::uint8_t>& mask = diag.mask_blocks;
-  morph(raw_, mask, false);
+  // The threshold is on a block's mean pixel difference (summed over channels): here on its sum.
+  const float thr_sum = static_cast<float>(params_.contact_threshold_dn) * static_cast<float>(B * B);
+  contactMaskFromBlocks(diff_.data(), valid_.data(), bw, bh, thr_sum, mask_scratch_, mask);
 
   // Photometric depth inversion per contact block.
   const Eigen::Matrix3d L = tactileLightDirections(optics_);
@@ -272,7 +222,7 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
       sx += xc;
       sy += yc;
       if (valid_[k] == 0) continue;  // a marker-covered block: no photometric data, depth 0
-      const Eigen::Vector3d g = Eigen::Vector3d(ratio_[3 * k], ratio_[3 * k + 1], ratio_[3 * k + 2]) * (flat / valid_[k]);
+      const Eigen::Vector3d g = Eigen::Vector3d(ratio_[3 * k], ratio_[3 * k + 1], ratio_[3 * k + 2]) * (flat / (B * B));
       const Eigen::Vector3d vv = Linv_ * g;
       const double beta = -2.0 * A * vv.z(), gamma = vv.squaredNorm();
       const double disc = std::max(0.0, beta * beta - 4.0 * alpha * gamma);

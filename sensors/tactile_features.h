@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "core/messages.h"
+#include "sensors/tactile_block_mask.h"
 #include "sensors/tactile_heightmap.h"
 #include "sensors/tactile_render.h"
 
@@ -94,8 +95,9 @@ class TactileFeatureExtractor {
   Eigen::Vector3d gain_ = Eigen::Vector3d::Ones();  // of the reference frame
   // Scratch, sized once.
   std::vector<float> samples_, diff_, ratio_, row_, luma_ratio_;
-  std::vector<int> valid_, holes_;
-  std::vector<std::uint8_t> raw_, tmp_, dark_, seen_, filled_;
+  std::vector<int> holes_;
+  std::vector<std::uint8_t> valid_, dark_, filled_;
+  BlockMaskScratch mask_scratch_;
 };
 
 }  // namespace twin
