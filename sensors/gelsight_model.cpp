@@ -66,6 +66,7 @@ void GelSightModel::setDegradation(const TactileDegradation& d) {
   TWIN_DEMAND(d.dead_pixel_fraction >= 0 && d.dead_pixel_fraction <= 1, "dead pixel fraction must be in [0, 1]");
   TWIN_DEMAND(d.blur_sigma_px >= 0 && d.worn_patches >= 0, "blur and patch count must be >= 0");
   params_.degradation = d;
+  lit_image_valid_ = false;  // the LEDs may have changed
   features_.params().depth_offset_mm = d.recalibration_depth_offset_mm;
   const TactileGrid& g = params_.grid;
   const int N = g.pixels();
@@ -263,8 +264,23 @@ void GelSightModel::renderImage(std::vector<std::uint8_t>& rgb, bool with_noise)
       gaussianBlur(plane_, W, H, dg.blur_sigma_px, all, scratch_);
       for (int i = 0; i < N; ++i) image_f_[3 * i + c] = plane_[i];
     }
+    lit_image_valid_ = false;  // every pixel was overwritten
   } else {
-    litBackground(bg_.data(), marker_factor_.data(), led, image_f_.data(), N);
+    // Relight what the last frame shaded and every marker box that changed since (relighting a
+    // pixel twice gives the same value), then shade this frame's box.
+    if (!lit_image_valid_) {
+      litBackground(bg_.data(), marker_factor_.data(), led, image_f_.data(), N);
+      lit_image_valid_ = true;
+    } else {
+      for (const std::vector<PixelBox>* boxes : {&stale_boxes_, &marker_dirty_})
+        for (const PixelBox& b : *boxes)
+          for (int v = b.v0; v <= b.v1; ++v) {
+            const int i = v * W + b.u0;
+            litBackground(&bg_[3 * i], &marker_factor_[i], led, &image_f_[3 * i], b.u1 - b.u0 + 1);
+          }
+    }
+    stale_boxes_ = marker_dirty_;
+    if (!sb.empty()) stale_boxes_.push_back(sb);
     for (int v = sb.v0; v <= sb.v1; ++v) {
       const float* sh = &shade_[3 * (v - sb.v0) * sbw];
       float* out = &image_f_[3 * (v * W + sb.u0)];

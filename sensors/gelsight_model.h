@@ -135,6 +135,10 @@ class GelSightModel {
   std::vector<PixelBox> marker_rest_boxes_, marker_dirty_;
   std::vector<int> moved_markers_;
   bool marker_boxes_disjoint_ = true;  // else every frame re-stamps all markers
+  // image_f_ (the noise-free image) is kept between frames too: only what changed since the last
+  // frame (marker boxes, the shaded box) is relit. Set false where the whole image must be.
+  bool lit_image_valid_ = false;
+  std::vector<PixelBox> stale_boxes_;  // the last frame's marker boxes and shaded box
 };
 
 }  // namespace twin

@@ -183,6 +183,25 @@ TEST(GelSight, MarkersReturnToRestWhenTheContactEnds) {
   EXPECT_FALSE(a.in_contact);
 }
 
+TEST(GelSight, FramesRelitOnlyWhereTheyChangedEqualFullyRelitFrames) {
+  // The noise-free image is kept between frames and relit only in the last frame's shaded box and
+  // the marker boxes that changed. setDegradation (to the same values) forces a full relight, so
+  // pad `full` renders every frame from scratch: the images must not differ.
+  GelSightModel incremental(GelSightParams{}, Rng(24)), full(GelSightParams{}, Rng(24));
+  const TactileContactInput frames[] = {withShear(sphere(10, 0.5, -3, 1), 0.2, 0.1),
+                                        withShear(sphere(10, 0.6, 2, -2), -0.1, 0.25),
+                                        TactileContactInput{},
+                                        withShear(flatPunch(3.0, 3.0, 0.5), 0.3, 0.0),
+                                        withShear(sphere(8, 0.4, 4, 3), 0.0, -0.2)};
+  TimeUs t = 0;
+  for (const TactileContactInput& c : frames) {
+    full.setDegradation(full.params().degradation);
+    const TactileMsg a = incremental.sense(t, c), b = full.sense(t, c);
+    EXPECT_EQ(a.rgb, b.rgb) << "frame at " << t << " us";
+    t += 33'000;
+  }
+}
+
 TEST(GelSight, VelocityInputIntegratesShearFromContactStart) {
   GelSightModel pad(GelSightParams{}, Rng(22));
   TactileContactInput c = flatPunch(4.0, 3.0, 0.6);
