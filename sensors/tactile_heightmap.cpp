@@ -7,18 +7,6 @@
 
 namespace twin {
 
-void PixelBox::add(int u, int v) {
-  if (empty()) {
-    u0 = u1 = u;
-    v0 = v1 = v;
-    return;
-  }
-  u0 = std::min(u0, u);
-  u1 = std::max(u1, u);
-  v0 = std::min(v0, v);
-  v1 = std::max(v1, v);
-}
-
 PixelBox PixelBox::grown(int r, int width_px, int height_px) const {
   if (empty()) return *this;
   PixelBox b;
@@ -69,6 +57,7 @@ void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& in
     if (u0 > u1 || v0 > v1) continue;
     const float inv = 1.f / area;
     const float pa = lift - A.z(), pb = lift - B.z(), pc = lift - C.z();
+    PixelBox written;  // this triangle's, merged into `box` once
     for (int v = v0; v <= v1; ++v) {
       const float py = static_cast<float>(v);
       for (int u = u0; u <= u1; ++u) {
@@ -84,13 +73,17 @@ void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& in
         const int i = v * W + u;
         if (pen <= depth_mm[i]) continue;
         depth_mm[i] = pen;
-        box.add(u, v);
+        written.add(u, v);
         if (with_shear) {
           const Eigen::Vector2f s = wa * in.shear_G_mm[t[0]] + wb * in.shear_G_mm[t[1]] + wc * in.shear_G_mm[t[2]];
           shear_x_mm[i] = s.x();
           shear_y_mm[i] = s.y();
         }
       }
+    }
+    if (!written.empty()) {
+      box.add(written.u0, written.v0);
+      box.add(written.u1, written.v1);
     }
   }
 }

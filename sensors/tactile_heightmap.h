@@ -52,7 +52,18 @@ struct TactileContactInput {
 struct PixelBox {
   int u0 = 0, v0 = 0, u1 = -1, v1 = -1;
   bool empty() const { return u1 < u0 || v1 < v0; }
-  void add(int u, int v);
+  /// Grows the box to hold pixel (u, v). Inline: the rasteriser and the gel call it per pixel.
+  void add(int u, int v) {
+    if (empty()) {
+      u0 = u1 = u;
+      v0 = v1 = v;
+      return;
+    }
+    u0 = u < u0 ? u : u0;
+    u1 = u > u1 ? u : u1;
+    v0 = v < v0 ? v : v0;
+    v1 = v > v1 ? v : v1;
+  }
   PixelBox grown(int r, int width_px, int height_px) const;
 };
 

@@ -68,10 +68,14 @@ void stampMarker(const TactileGrid& grid, const TactileOptics& o, double u_px, d
                  std::vector<float>& mf) {
   const double r = o.marker_radius_mm / grid.mm_per_px;
   const PixelBox b = markerStampBox(grid, o, u_px, v_px);
+  const double reach2 = (r + 0.5) * (r + 0.5);  // beyond it nothing is covered
   for (int v = b.v0; v <= b.v1; ++v)
     for (int u = b.u0; u <= b.u1; ++u) {
-      const double dist = std::hypot(u - u_px, v - v_px);
-      const double cover = std::clamp(r + 0.5 - dist, 0.0, 1.0);  // one-pixel anti-aliased rim
+      // sqrt of the squares, not hypot: the distances are a few pixels, far from overflow, and
+      // glibc's hypot cost 3 % of a tactile frame in contact (moved markers are re-stamped).
+      const double d2 = (u - u_px) * (u - u_px) + (v - v_px) * (v - v_px);
+      if (d2 >= reach2) continue;
+      const double cover = std::clamp(r + 0.5 - std::sqrt(d2), 0.0, 1.0);  // one-pixel anti-aliased rim
       if (cover > 0) mf[v * grid.width_px + u] *= static_cast<float>(1.0 - o.marker_darkness * cover);
     }
 }
