@@ -299,12 +299,21 @@ TactileMsg GelSightModel::sense(TimeUs capture_us, const TactileContactInput& co
   const TactileGrid& g = params_.grid;
   const int W = g.width_px;
   const double t_gel = params_.gel.thickness_mm;
+  truth_.approach_mm = truth_.reach_mm = 0;
   if (contact.normal_load_N >= 0) {
-    // A known load: the surface is the object's shape, its gap within the gel's thickness is
-    // reached, and the gel is pressed as far as the load takes it.
-    rasterizeIndentation(g, contact, 2 * t_gel, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box, t_gel);
-    carryLoadOnWinklerGel(truth_.depth_mm, W, truth_.contact_box, t_gel, t_gel, contact.normal_load_N,
-                          defaultNormalForceK(params_.gel), g.mm_per_px * g.mm_per_px, load_scratch_);
+    // A known load: the surface is the object's shape, and the gel is pressed as far as the load
+    // takes it. Only gaps below the approach are pressed, and most presses sink the gel well under
+    // 1 mm: the shape is rasterised up to that gap first, and again up to the gel's thickness when
+    // nothing was within 1 mm or the approach reached it. Each frame is its input's function alone.
+    constexpr double kFirstReachMm = 1.0;
+    for (double reach = std::min(kFirstReachMm, t_gel);; reach = t_gel) {
+      rasterizeIndentation(g, contact, 2 * t_gel, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box, reach);
+      if (truth_.contact_box.empty() && reach < t_gel) continue;
+      truth_.approach_mm = carryLoadOnWinklerGel(truth_.depth_mm, W, truth_.contact_box, reach, t_gel, contact.normal_load_N,
+                                                 defaultNormalForceK(params_.gel), g.mm_per_px * g.mm_per_px, load_scratch_);
+      truth_.reach_mm = reach;
+      if (truth_.approach_mm < reach || reach >= t_gel) break;
+    }
   } else {
     rasterizeIndentation(g, contact, t_gel, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box);
   }

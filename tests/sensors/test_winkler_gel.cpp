@@ -108,6 +108,10 @@ TEST(WinklerGel, GelSightUnderAGivenLoadCarriesItAndItsEstimateFollowsIt) {
     std::printf("load %.1f N: gel carries %.4f N (after spreading %.4f), estimate %.3f N, area %.1f mm2\n", F, truth,
                 kK * spread * A_px, m.normal_force_estimate_N, m.contact_area_mm2);
     EXPECT_NEAR(truth, F, 1e-4 * F);
+    // The shape is rasterised up to a 1 mm gap first, to the gel's 4 mm when the approach
+    // (sqrt(F / (pi R k)): 0.33 mm at 0.5 N, 1.46 mm at 10 N) reaches 1 mm.
+    EXPECT_NEAR(pad.truth().approach_mm, std::sqrt(F / (M_PI * R * kK)), 0.02 * pad.truth().approach_mm);
+    EXPECT_EQ(pad.truth().reach_mm, pad.truth().approach_mm < 1.0 ? 1.0 : 4.0) << F;
     EXPECT_NEAR(kK * spread * A_px, F, 1e-3 * F) << "spreading keeps the volume";
     ASSERT_TRUE(m.in_contact);
     // Measured 1.02, 1.01, 1.01, 1.01 and 0.99 (with a per-frame gain, 5 N read 0.89 and 10 N 0.56).
@@ -117,6 +121,12 @@ TEST(WinklerGel, GelSightUnderAGivenLoadCarriesItAndItsEstimateFollowsIt) {
   GelSightModel pad(params, Rng(41));
   in.normal_load_N = 0;
   EXPECT_FALSE(pad.sense(0, in).in_contact);
+  // A surface 2 mm off the gel, beyond the first reach, still carries its load.
+  for (Eigen::Vector3f& p : in.vertices_G_mm) p.z() += 2.f;
+  in.normal_load_N = 5.0;
+  pad.sense(33'000, in);
+  EXPECT_EQ(pad.truth().reach_mm, 4.0);
+  EXPECT_NEAR(kK * integralMm3(params.grid, pad.truth().depth_mm), 5.0, 1e-3);
 }
 
 TEST(WinklerGel, ABroadFlatFacePressingMostOfTheFieldIsReadAsItsLoad) {
