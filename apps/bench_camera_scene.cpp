@@ -1,15 +1,12 @@
 #include "apps/bench_camera_scene.h"
 
-#include <time.h>
-
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <sstream>
 #include <vector>
 
+#include "apps/bench_clock.h"
 #include "sim/episode.h"
 #include "sim/scenario.h"
 
@@ -24,16 +21,6 @@ namespace twin {
 
 #ifdef TWIN_HAVE_SENSORS
 namespace {
-
-double processCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
-double wallMs() {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 /// Captures a camera frame synchronously at each camera period. Physics is paused meanwhile (same
 /// thread), so the process CPU time spent in a capture is the camera's: calling thread plus
@@ -71,11 +58,6 @@ class CameraCostProbe : public StepListener {
   std::unique_ptr<SceneRender> render_;
   CameraFrameMsg msg_;
 };
-
-double quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
-}
 
 }  // namespace
 

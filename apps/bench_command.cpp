@@ -1,5 +1,6 @@
 #include "apps/bench_command.h"
 #include "apps/bench_camera_scene.h"
+#include "apps/bench_tactile_scene.h"
 #include "apps/bench_sensor_cost.h"
 
 #include <cfloat>
@@ -22,6 +23,7 @@ struct BenchOptions {
   bool skip_grasp = false;
   int sensor_repeats = 0;  // > 0: also measure the sensors' cost on the scenario, this many times
   bool camera = false;     // also time camera frames on the scenario's own scene
+  bool tactile = false;    // also time tactile frames on the scenario's own contacts
   std::string scenario = std::string(TWIN_ASSETS_DIR) + "/scenarios/default_grasp.yaml";
 };
 
@@ -94,6 +96,9 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_flag("--camera", o->camera,
                 "Also time the camera frame (render + readback + D435i model) on the scenario's own scene, at every "
                 "camera period of its scripted grasp (set LP_NUM_THREADS for llvmpipe's rasteriser threads)");
+  cmd->add_flag("--tactile", o->tactile,
+                "Also time the tactile frame (both pads: contact input, image and features) on the scenario's own "
+                "contacts, at every tactile period of its scripted grasp");
   cmd->add_option("--scenario", o->scenario, "Scenario whose real-time factor is measured")->capture_default_str();
   cmd->callback([o]() {
     std::printf("# twin bench (Bullet %s, one thread)\n\n", bulletVersionString().c_str());
@@ -101,6 +106,7 @@ void addBenchCommand(CLI::App& app) {
     if (!o->skip_grasp) benchGrasp(*o);
     if (o->sensor_repeats > 0) benchSensorCost(o->scenario, o->sensor_repeats);
     if (o->camera) benchCameraScene(o->scenario);
+    if (o->tactile) benchTactileScene(o->scenario);
   });
 }
 

@@ -1,12 +1,14 @@
 // Frame cost of the tactile pads: two GelSight pads (left and right) sensing a 20 mm sphere
 // pressed 0.6 mm with a 0.2 mm shear, the same press given as its load (the rig's mode in a
 // grasp), and a frame with no contact; prints the median and
-// 90th percentile ms per frame for both pads together. Usage: twin_bench_tactile [frames]
+// 90th percentile ms per frame for both pads together.
+// Usage: twin_bench_tactile [frames] [case], case one of: sphere, load, none (default: all three).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "sensors/gelsight_model.h"
@@ -52,7 +54,14 @@ int main(int argc, char** argv) {
   TimeUs t = 0;
   const auto name = [&](const TactileContactInput* in) { return in == &contact ? "sphere" : in == &loaded ? "sphere, as its load" : "none"; };
   const TactileContactInput* const cases[] = {&contact, &loaded, &none};
+  const std::string only = argc > 2 ? argv[2] : "";
+  const auto key = [&](const TactileContactInput* in) { return in == &contact ? "sphere" : in == &loaded ? "load" : "none"; };
+  if (!only.empty() && only != "sphere" && only != "load" && only != "none") {
+    std::fprintf(stderr, "twin_bench_tactile: unknown case '%s' (expected sphere, load or none)\n", only.c_str());
+    return 2;
+  }
   for (const TactileContactInput* in : cases) {
+    if (!only.empty() && only != key(in)) continue;
     std::vector<double> ms;
     for (int k = 0; k < frames; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
