@@ -106,40 +106,64 @@ Eigen::Vector3f shadingRatio(const TactileOptics& o, const Eigen::Matrix3d& L, f
 namespace twin {
 namespace {
 
-// One row of shading; free-standing with restrict-qualified pointers, planar outputs and no
-// branches so that it vectorises. rv^shininess by repeated squaring over kPowBits bits, each bit's
-// factor selected arithmetically (bit[b] is 0 or 1); max(x, 0) as (x + |x|) / 2, which is exact.
 constexpr int kPowBits = TactileShadingConstants::kPowBits;
 
+// One row of shading, free-standing with restrict-qualified pointers, planar outputs and no
+// branches so that it vectorises, in two passes that each keep their values in registers (one pass
+// spilled a third of them): the normal and the attenuation per pixel, then the lights. rv^shininess
+// by repeated squaring over the shininess's kBits bits, each bit's factor selected arithmetically
+// (bit[b] is 0 or 1); max(x, 0) as (x + |x|) / 2, which is exact.
 TWIN_VECTOR_CLONES
-void shadePixels(const TactileShadingConstants k, const float* __restrict gx, const float* __restrict gy,
-                 const float* __restrict depth, const float* __restrict nbh, const float* __restrict sens, int n,
-                 float* __restrict out_r, float* __restrict out_g, float* __restrict out_b) {
+void normalsAndAttenuation(const TactileShadingConstants k, const float* __restrict gx, const float* __restrict gy,
+                           const float* __restrict depth, const float* __restrict nbh, const float* __restrict sens,
+                           int n, float* __restrict nx, float* __restrict ny, float* __restrict nz,
+                           float* __restrict att, float* __restrict weight) {
   for (int i = 0; i < n; ++i) {
     const float inv = 1.f / std::sqrt(1.f + gx[i] * gx[i] + gy[i] * gy[i]);
-    const float nx = -gx[i] * inv, ny = -gy[i] * inv, nz = inv;
+    nx[i] = -gx[i] * inv;
+    ny[i] = -gy[i] * inv;
+    nz[i] = inv;
     const float dr = k.r0 - depth[i];
-    const float att = (k.r0 * k.r0) / (dr * dr) * k.inv_flat;
+    att[i] = (k.r0 * k.r0) / (dr * dr) * k.inv_flat;
     // Untouched pixels get exactly 1: the ratio is finite there, and 0 x finite = 0.
-    const float weight = (nbh[i] != 0.f ? 1.f : 0.f) * sens[i];
-    float res[3];
+    weight[i] = (nbh[i] != 0.f ? 1.f : 0.f) * sens[i];
+  }
+}
+
+template <int kBits>
+TWIN_VECTOR_CLONES void lightRatios(const TactileShadingConstants k, const float* __restrict nx,
+                                    const float* __restrict ny, const float* __restrict nz,
+                                    const float* __restrict att, const float* __restrict weight, int n,
+                                    float* __restrict out_r, float* __restrict out_g, float* __restrict out_b) {
+  float* const out[3] = {out_r, out_g, out_b};
 #pragma GCC unroll 3
-    for (int c = 0; c < 3; ++c) {
-      const float nl = nx * k.lx[c] + ny * k.ly[c] + nz * k.lz[c];
-      const float rv = 2.f * nl * nz - k.lz[c];  // reflection of l about n, dotted with the view (0, 0, 1)
+  for (int c = 0; c < 3; ++c) {
+    float* __restrict o = out[c];
+    for (int i = 0; i < n; ++i) {
+      const float nl = nx[i] * k.lx[c] + ny[i] * k.ly[c] + nz[i] * k.lz[c];
+      const float rv = 2.f * nl * nz[i] - k.lz[c];  // reflection of l about n, dotted with the view (0, 0, 1)
       float x = 0.5f * (rv + std::fabs(rv)), p = 1.f;
 #pragma GCC unroll 10
-      for (int b = 0; b < kPowBits; ++b) {
+      for (int b = 0; b < kBits; ++b) {
         p *= 1.f + k.bit[b] * (x - 1.f);
         x *= x;
       }
-      const float ratio = att * (k.ka + k.kd * 0.5f * (nl + std::fabs(nl)) + k.ks * p);
-      res[c] = 1.f + weight * (ratio - 1.f);
+      const float ratio = att[i] * (k.ka + k.kd * 0.5f * (nl + std::fabs(nl)) + k.ks * p);
+      o[i] = 1.f + weight[i] * (ratio - 1.f);
     }
-    out_r[i] = res[0];
-    out_g[i] = res[1];
-    out_b[i] = res[2];
   }
+}
+
+using LightRatios = void (*)(const TactileShadingConstants, const float*, const float*, const float*, const float*,
+                             const float*, int, float*, float*, float*);
+
+// The variant for a shininess of `bits` bits: the bits above it would multiply by exactly 1.
+LightRatios lightRatiosFor(int bits) {
+  static const LightRatios table[] = {lightRatios<1>, lightRatios<2>, lightRatios<3>, lightRatios<4>,
+                                      lightRatios<5>, lightRatios<6>, lightRatios<7>, lightRatios<8>,
+                                      lightRatios<9>, lightRatios<10>};
+  static_assert(sizeof(table) / sizeof(table[0]) == kPowBits, "one variant per bit count");
+  return table[bits - 1];
 }
 
 }  // namespace
@@ -157,14 +181,20 @@ TactileShader::TactileShader(const TactileOptics& o, const Eigen::Matrix3d& L) :
   k_.r0 = static_cast<float>(o.light_distance_mm);
   k_.inv_flat = 1.f / (k_.ka + k_.kd * k_.lz[0] + k_.ks * ipow(std::max(0.f, k_.lz[0]), o.shininess));
   for (int b = 0; b < kPowBits; ++b) k_.bit[b] = static_cast<float>((o.shininess >> b) & 1);
+  int bits = 0;
+  while ((o.shininess >> bits) != 0) ++bits;
+  light_ratios_bits_ = bits;
 }
 
 void TactileShader::shadeRow(const float* slope_x, const float* slope_y, const float* depth_mm,
                              const float* neighbourhood, const float* sensitivity, int n, float* out) const {
   if (!sensitivity && static_cast<int>(ones_.size()) < n) ones_.assign(n, 1.f);
-  planes_.resize(static_cast<std::size_t>(n) * 3);
-  float *r = planes_.data(), *g = r + n, *b = g + n;
-  shadePixels(k_, slope_x, slope_y, depth_mm, neighbourhood, sensitivity ? sensitivity : ones_.data(), n, r, g, b);
+  planes_.resize(static_cast<std::size_t>(n) * 8);
+  float *r = planes_.data(), *g = r + n, *b = g + n, *nx = b + n, *ny = nx + n, *nz = ny + n, *att = nz + n,
+        *weight = att + n;
+  normalsAndAttenuation(k_, slope_x, slope_y, depth_mm, neighbourhood, sensitivity ? sensitivity : ones_.data(), n, nx,
+                        ny, nz, att, weight);
+  lightRatiosFor(light_ratios_bits_)(k_, nx, ny, nz, att, weight, n, r, g, b);
   for (int i = 0; i < n; ++i) {
     out[3 * i] = r[i];
     out[3 * i + 1] = g[i];

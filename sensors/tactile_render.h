@@ -77,8 +77,9 @@ class TactileShader {
 
  private:
   TactileShadingConstants k_;
+  int light_ratios_bits_ = TactileShadingConstants::kPowBits;  // bits of the shininess
   mutable std::vector<float> ones_;    // the sensitivity of a uniform gel
-  mutable std::vector<float> planes_;  // one row's ratios, per channel
+  mutable std::vector<float> planes_;  // one row's ratios per channel, and its normals
 };
 
 
