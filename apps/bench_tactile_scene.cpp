@@ -24,7 +24,13 @@ namespace {
 struct FrameCosts {
   std::vector<double> input_ms, sense_wall_ms, sense_cpu_ms;
   std::vector<double> triangles;  // per pad input
+  // Per stage (GelSightModel::stageMs), both pads summed: indentation, spreading, markers,
+  // shading, image, features.
+  std::array<std::vector<double>, 6> stage_ms;
 };
+
+constexpr const char* kStageNames[6] = {"indentation (rasteriser, Winkler solve)", "gel spreading", "markers",
+                                        "shading", "lighting, noise, quantisation", "pipeline features"};
 
 /// At each tactile period, samples both pads' contact from the scene and synthesises their frames
 /// on this thread (the rig does the second part on a worker), physics paused meanwhile.
@@ -51,6 +57,10 @@ class TactileCostProbe : public StepListener {
     c.sense_wall_ms.push_back(w1 - w0);
     c.sense_cpu_ms.push_back(c1 - c0);
     for (int f = 0; f < 2; ++f) c.triangles.push_back(static_cast<double>(in[f]->triangles.size()));
+    const TactileStageMs &a = pads_[0].stageMs(), &b = pads_[1].stageMs();
+    const double both[6] = {a.indentation + b.indentation, a.spreading + b.spreading, a.markers + b.markers,
+                            a.shading + b.shading,         a.image + b.image,         a.features + b.features};
+    for (int k = 0; k < 6; ++k) c.stage_ms[k].push_back(both[k]);
   }
   void finish(const GraspScene&) override {}
 
@@ -92,6 +102,11 @@ void benchTactileScene(const std::string& scenario_path) {
   std::printf("|---|---|---|---|---|---|\n");
   printRow("object on a gel", probe.contact);
   printRow("no contact", probe.free);
+  std::printf("\nFrame by stage (wall time, both pads), median ms:\n\n| stage | object on a gel | no contact |\n|---|---|---|\n");
+  for (int k = 0; k < 6; ++k) {
+    const auto med = [&](const FrameCosts& c) { return c.stage_ms[k].empty() ? 0.0 : quantile(c.stage_ms[k], 0.5); };
+    std::printf("| %s | %.2f | %.2f |\n", kStageNames[k], med(probe.contact), med(probe.free));
+  }
 }
 #else
 void benchTactileScene(const std::string&) {

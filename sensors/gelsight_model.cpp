@@ -1,6 +1,7 @@
 #include "sensors/gelsight_model.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "core/error.h"
@@ -10,6 +11,13 @@
 
 namespace twin {
 namespace {
+
+double msSince(std::chrono::steady_clock::time_point& t) {
+  const auto now = std::chrono::steady_clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - t).count();
+  t = now;
+  return ms;
+}
 
 // img = background x marker factor x LED intensity, per pixel and channel: the untouched gel.
 TWIN_VECTOR_CLONES
@@ -217,7 +225,9 @@ void GelSightModel::renderImage(std::vector<std::uint8_t>& rgb, bool with_noise)
   const TactileOptics& o = params_.optics;
   const TactileDegradation& dg = params_.degradation;
   const int W = g.width_px, H = g.height_px, N = W * H;
+  auto clock = std::chrono::steady_clock::now();
   updateMarkerFactor();
+  stage_ms_.markers += msSince(clock);
 
   // Shading ratios only where the gel is deformed (and one pixel around, for the gradient's reach);
   // 1 elsewhere. Stored for the box only.
@@ -244,6 +254,7 @@ void GelSightModel::renderImage(std::vector<std::uint8_t>& rgb, bool with_noise)
                        &shade_[3 * (v - sb.v0) * sbw]);
     }
   }
+  stage_ms_.shading = msSince(clock);
   const float led[3] = {static_cast<float>(dg.led_intensity[0]), static_cast<float>(dg.led_intensity[1]),
                         static_cast<float>(dg.led_intensity[2])};
   // The noise-free image value of pixel (u, v), channel c.
@@ -292,6 +303,7 @@ void GelSightModel::renderImage(std::vector<std::uint8_t>& rgb, bool with_noise)
   quantiseWithNoise(image_f_.data(), rgb.data(), 3 * N, noisy ? static_cast<float>(o.noise_sigma_dn) : 0.f,
                     noisy ? rng_.next() : 0);
   for (int i : dead_pixels_) rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = 0;
+  stage_ms_.image = msSince(clock);
 }
 
 TactileMsg GelSightModel::sense(TimeUs capture_us, const TactileContactInput& contact) {
@@ -299,6 +311,7 @@ TactileMsg GelSightModel::sense(TimeUs capture_us, const TactileContactInput& co
   const TactileGrid& g = params_.grid;
   const int W = g.width_px;
   const double t_gel = params_.gel.thickness_mm;
+  auto clock = std::chrono::steady_clock::now();
   truth_.approach_mm = truth_.reach_mm = 0;
   if (contact.normal_load_N >= 0) {
     // A known load: the surface is the object's shape, and the gel is pressed as far as the load
@@ -318,6 +331,8 @@ TactileMsg GelSightModel::sense(TimeUs capture_us, const TactileContactInput& co
     rasterizeIndentation(g, contact, t_gel, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box);
   }
 
+  stage_ms_.indentation = msSince(clock);
+
   // Gel spreading: clear the previous spread region, copy the new imprint, blur it.
   std::vector<float>& gd = truth_.gel_depth_mm;
   for (int v = gel_box_.v0; v <= gel_box_.v1; ++v)
@@ -326,6 +341,7 @@ TactileMsg GelSightModel::sense(TimeUs capture_us, const TactileContactInput& co
   for (int v = cb.v0; v <= cb.v1; ++v)
     std::copy(truth_.depth_mm.begin() + v * W + cb.u0, truth_.depth_mm.begin() + v * W + cb.u1 + 1, gd.begin() + v * W + cb.u0);
   gel_box_ = gaussianBlur(gd, W, g.height_px, params_.gel.spread_sigma_mm / g.mm_per_px, cb, scratch_);
+  stage_ms_.spreading = msSince(clock);
 
   // Velocity mode: integrate the object's in-plane motion from the frame contact began.
   const bool touching = !cb.empty();
@@ -343,6 +359,7 @@ TactileMsg GelSightModel::sense(TimeUs capture_us, const TactileContactInput& co
   truth_.integrated_shift_G_mm = shift_mm_;
 
   computeMarkerPositions(contact);
+  stage_ms_.markers = msSince(clock);  // renderImage adds the dots'
   TactileMsg msg;
   msg.capture_us = capture_us;
   msg.finger = finger_;
@@ -350,7 +367,9 @@ TactileMsg GelSightModel::sense(TimeUs capture_us, const TactileContactInput& co
   msg.height_px = g.height_px;
   msg.mm_per_px = g.mm_per_px;
   renderImage(msg.rgb, true);
+  clock = std::chrono::steady_clock::now();
   features_.extract(msg, diag_);
+  stage_ms_.features = msSince(clock);
   return msg;
 }
 

@@ -85,6 +85,16 @@ struct GelSightTruth {
   double approach_mm = 0, reach_mm = 0;
 };
 
+/// Wall time of the last frame's stages (ms), for the benchmarks: where a frame's cost goes.
+struct TactileStageMs {
+  double indentation = 0;  ///< rasterisation (and the Winkler solve under a load)
+  double spreading = 0;    ///< the gel's Gaussian spreading
+  double markers = 0;      ///< marker displacements and their dots
+  double shading = 0;      ///< the LEDs' shading of the deformed gel
+  double image = 0;        ///< lighting, noise and quantisation of the whole image
+  double features = 0;     ///< the pipeline's derived signals
+};
+
 class GelSightModel {
  public:
   /// rng: the pad's own stream (e.g. trial_rng.substream("tactile_left")); copied. finger: 0 left, 1 right.
@@ -101,6 +111,7 @@ class GelSightModel {
   const GelSightParams& params() const { return params_; }
   const TactileDiagnostics& diagnostics() const { return diag_; }
   const GelSightTruth& truth() const { return truth_; }
+  const TactileStageMs& stageMs() const { return stage_ms_; }
   /// Marker-free background B (DN, interleaved RGB floats).
   const std::vector<float>& background() const { return bg_; }
 
@@ -123,6 +134,7 @@ class GelSightModel {
   TactileFeatureExtractor features_;
   TactileDiagnostics diag_;
   GelSightTruth truth_;
+  TactileStageMs stage_ms_;
   // Velocity-mode shear state.
   bool was_in_contact_ = false;
   bool started_ = false;
