@@ -4,8 +4,18 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "sensors/vector_clones.h"
 
 namespace twin {
+namespace {
+
+// dst[t] += k src[t]: one tap of the spreading blur over a row segment.
+TWIN_VECTOR_CLONES
+void addTap(float* __restrict dst, const float* __restrict src, float k, int n) {
+  for (int t = 0; t < n; ++t) dst[t] += k * src[t];
+}
+
+}  // namespace
 
 PixelBox PixelBox::grown(int r, int width_px, int height_px) const {
   if (empty()) return *this;
@@ -112,21 +122,14 @@ PixelBox gaussianBlur(std::vector<float>& img, int W, int H, double sigma_px, co
     for (int t = 0; t < n_out + 2 * rr; ++t) pad[t] = row[std::clamp(out.u0 - rr + t, 0, W - 1)];
     float* dst = scratch.data() + v * W + out.u0;
     for (int t = 0; t < n_out; ++t) dst[t] = 0.f;
-    for (int j = 0; j <= 2 * rr; ++j) {
-      const float kj = k[j];
-      const float* in = pad + j;
-      for (int t = 0; t < n_out; ++t) dst[t] += kj * in[t];
-    }
+    for (int j = 0; j <= 2 * rr; ++j) addTap(dst, pad + j, k[j], n_out);
   }
   // Vertical pass, row by row: each tap adds a whole scratch row segment (rows clamped to src).
   for (int v = out.v0; v <= out.v1; ++v) {
     float* dst = img.data() + v * W + out.u0;
     for (int t = 0; t < n_out; ++t) dst[t] = 0.f;
-    for (int j = -rr; j <= rr; ++j) {
-      const float kj = k[j + rr];
-      const float* in = scratch.data() + std::clamp(v + j, src.v0, src.v1) * W + out.u0;
-      for (int t = 0; t < n_out; ++t) dst[t] += kj * in[t];
-    }
+    for (int j = -rr; j <= rr; ++j)
+      addTap(dst, scratch.data() + std::clamp(v + j, src.v0, src.v1) * W + out.u0, k[j + rr], n_out);
   }
   return out;
 }
