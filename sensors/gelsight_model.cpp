@@ -32,6 +32,20 @@ void litBackground(const float* __restrict bg, const float* __restrict marker_fa
   }
 }
 
+// The same products as litBackground followed by the shading's multiply, in the same order, in one
+// pass: img = background x marker factor x LED intensity x shading ratio.
+TWIN_VECTOR_CLONES
+void litShaded(const float* __restrict bg, const float* __restrict marker_factor, const float* __restrict led,
+               const float* __restrict shade, float* __restrict img, int pixels) {
+  const float l0 = led[0], l1 = led[1], l2 = led[2];
+  for (int i = 0; i < pixels; ++i) {
+    const float m = marker_factor[i];
+    img[3 * i] = bg[3 * i] * m * l0 * shade[3 * i];
+    img[3 * i + 1] = bg[3 * i + 1] * m * l1 * shade[3 * i + 1];
+    img[3 * i + 2] = bg[3 * i + 2] * m * l2 * shade[3 * i + 2];
+  }
+}
+
 TactilePipelineParams resolvedPipeline(const GelSightParams& p) {
   TactilePipelineParams q = p.pipeline;
   if (q.normal_force_k_N_per_mm3 <= 0) q.normal_force_k_N_per_mm3 = defaultNormalForceK(p.gel);
@@ -278,7 +292,13 @@ void GelSightModel::renderImage(std::vector<std::uint8_t>& rgb, bool with_noise)
     lit_image_valid_ = false;  // every pixel was overwritten
   } else {
     // Relight what the last frame shaded and every marker box that changed since (relighting a
-    // pixel twice gives the same value), then shade this frame's box.
+    // pixel twice gives the same value), outside this frame's shaded box, which is lit and shaded
+    // in one pass.
+    const auto relight = [&](int v, int u0, int u1) {
+      if (u0 > u1) return;
+      const int i = v * W + u0;
+      litBackground(&bg_[3 * i], &marker_factor_[i], led, &image_f_[3 * i], u1 - u0 + 1);
+    };
     if (!lit_image_valid_) {
       litBackground(bg_.data(), marker_factor_.data(), led, image_f_.data(), N);
       lit_image_valid_ = true;
@@ -286,16 +306,19 @@ void GelSightModel::renderImage(std::vector<std::uint8_t>& rgb, bool with_noise)
       for (const std::vector<PixelBox>* boxes : {&stale_boxes_, &marker_dirty_})
         for (const PixelBox& b : *boxes)
           for (int v = b.v0; v <= b.v1; ++v) {
-            const int i = v * W + b.u0;
-            litBackground(&bg_[3 * i], &marker_factor_[i], led, &image_f_[3 * i], b.u1 - b.u0 + 1);
+            if (v < sb.v0 || v > sb.v1) {
+              relight(v, b.u0, b.u1);
+            } else {
+              relight(v, b.u0, std::min(b.u1, sb.u0 - 1));
+              relight(v, std::max(b.u0, sb.u1 + 1), b.u1);
+            }
           }
     }
     stale_boxes_ = marker_dirty_;
     if (!sb.empty()) stale_boxes_.push_back(sb);
     for (int v = sb.v0; v <= sb.v1; ++v) {
-      const float* sh = &shade_[3 * (v - sb.v0) * sbw];
-      float* out = &image_f_[3 * (v * W + sb.u0)];
-      for (int k = 0; k < 3 * sbw; ++k) out[k] *= sh[k];
+      const int i = v * W + sb.u0;
+      litShaded(&bg_[3 * i], &marker_factor_[i], led, &shade_[3 * (v - sb.v0) * sbw], &image_f_[3 * i], sbw);
     }
   }
   rgb.resize(static_cast<std::size_t>(N) * 3);
