@@ -52,7 +52,7 @@ class TactileCostProbe : public StepListener {
     for (int f = 0; f < 2; ++f) pads_[f].sense(now_us, *in[f]);
     const double w1 = wallMs(), c1 = threadCpuMs();
     const bool touching = !pads_[0].truth().contact_box.empty() || !pads_[1].truth().contact_box.empty();
-    FrameCosts& c = touching ? contact : free;
+    FrameCosts& c = touching ? contact : untouched;
     c.input_ms.push_back(c0 - i0);
     c.sense_wall_ms.push_back(w1 - w0);
     c.sense_cpu_ms.push_back(c1 - c0);
@@ -64,7 +64,7 @@ class TactileCostProbe : public StepListener {
   }
   void finish(const GraspScene&) override {}
 
-  FrameCosts contact, free;
+  FrameCosts contact, untouched;
 
  private:
   SensorRigSettings settings_;
@@ -101,11 +101,11 @@ void benchTactileScene(const std::string& scenario_path) {
   std::printf("| frames | count | triangles per pad | contact input, thread CPU | frame, thread CPU | frame, wall |\n");
   std::printf("|---|---|---|---|---|---|\n");
   printRow("object on a gel", probe.contact);
-  printRow("no contact", probe.free);
+  printRow("no contact", probe.untouched);
   std::printf("\nFrame by stage (wall time, both pads), median ms:\n\n| stage | object on a gel | no contact |\n|---|---|---|\n");
   for (int k = 0; k < 6; ++k) {
     const auto med = [&](const FrameCosts& c) { return c.stage_ms[k].empty() ? 0.0 : quantile(c.stage_ms[k], 0.5); };
-    std::printf("| %s | %.2f | %.2f |\n", kStageNames[k], med(probe.contact), med(probe.free));
+    std::printf("| %s | %.2f | %.2f |\n", kStageNames[k], med(probe.contact), med(probe.untouched));
   }
 }
 #else

@@ -79,9 +79,9 @@ struct GelSightTruth {
   PixelBox contact_box;             ///< pixels with penetration > 0
   std::vector<Eigen::Vector2d> marker_px;  ///< where each marker was drawn
   Eigen::Vector2d integrated_shift_G_mm = Eigen::Vector2d::Zero();  ///< velocity mode only
-  /// Under a given load: the gel's approach (its deepest depth before the thickness cap) and the
-  /// gap up to which the object's shape was rasterised (1 mm first, the gel's thickness when the
-  /// approach reached that far). 0 in depth mode.
+  /// Under a given load: the approach delta (mm; the gel is pressed max(0, delta - gap) where the
+  /// object's shape, the input's z, is `gap` from it) and the gap up to which the shape was
+  /// rasterised (1 mm first, the gel's thickness when delta reached that far). 0 in depth mode.
   double approach_mm = 0, reach_mm = 0;
 };
 
