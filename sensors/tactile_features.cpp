@@ -13,19 +13,17 @@ namespace twin {
 
 namespace {
 
-// The per-value part of the feature pass over one row of interleaved RGB: gain-corrected values,
-// their ratio to the background and the absolute difference from the gain-scaled background (in
-// the camera's DN, so the contact threshold stays a fixed multiple of the camera noise when the
-// LEDs dim). Separate, with restrict-qualified pointers, so the compiler vectorises it.
+// The per-value part of the feature pass over one row of interleaved RGB: gain-corrected values and
+// the absolute difference from the gain-scaled background (in the camera's DN, so the contact
+// threshold stays a fixed multiple of the camera noise when the LEDs dim). Separate, with
+// restrict-qualified pointers, so the compiler vectorises it.
 TWIN_VECTOR_CLONES
-void rowValues(const std::uint8_t* __restrict p, const float* __restrict ig, const float* __restrict gain,
-               const float* __restrict bg, const float* __restrict inv_bg, float* __restrict q,
-               float* __restrict ratio, float* __restrict diff, int n) {
+void rowValues(const std::uint8_t* __restrict p, const float* __restrict ig, const float* __restrict gain_bg,
+               float* __restrict q, float* __restrict diff, int n) {
   for (int j = 0; j < n; ++j) {
     const float x = p[j];
     q[j] = x * ig[j];
-    ratio[j] = q[j] * inv_bg[j];
-    diff[j] = std::abs(x - gain[j] * bg[j]);
+    diff[j] = std::abs(x - gain_bg[j]);
   }
 }
 
@@ -39,18 +37,15 @@ void rowPixels(const float* __restrict q, const float* __restrict diff, const fl
   }
 }
 
-// Adds one row's pixels to their 2 x 2 blocks (kBlock pixels wide): difference, ratios per
-// channel, and whether any pixel is dark.
+// Adds one row's pixels to their 2 x 2 blocks (kBlock pixels wide): difference, and whether any
+// pixel is dark.
 constexpr int kBlock = 2;
 TWIN_VECTOR_CLONES
-void rowBlocks(const float* __restrict pixel_diff, const float* __restrict ratio_px, const float* __restrict luma_ratio,
-               float dark, float* __restrict diff, float* __restrict ratio, std::uint8_t* __restrict is_dark, int blocks) {
+void rowBlocks(const float* __restrict pixel_diff, const float* __restrict luma_ratio, float dark,
+               float* __restrict diff, std::uint8_t* __restrict is_dark, int blocks) {
   for (int bx = 0; bx < blocks; ++bx) {
     const int u = kBlock * bx;
     diff[bx] += pixel_diff[u] + pixel_diff[u + 1];
-    ratio[3 * bx] += ratio_px[3 * u] + ratio_px[3 * u + 3];
-    ratio[3 * bx + 1] += ratio_px[3 * u + 1] + ratio_px[3 * u + 4];
-    ratio[3 * bx + 2] += ratio_px[3 * u + 2] + ratio_px[3 * u + 5];
     is_dark[bx] |= (luma_ratio[u] < dark) | (luma_ratio[u + 1] < dark);
   }
 }
@@ -86,8 +81,14 @@ TactileFeatureExtractor::TactileFeatureExtractor(const TactileGrid& grid, const 
     for (int c = 0; c < 3; ++c) inv_bg_[3 * i + c] = 1.f / bg_[3 * i + c];
     inv_luma_[i] = 1.f / (bg_[3 * i] + bg_[3 * i + 1] + bg_[3 * i + 2]);
   }
+  setGainScaledBackground();
   rest_px_ = markerRestPositionsPx(grid, optics);  // until a reference frame is given
   rest_weight_.assign(rest_px_.size(), 0.0);
+}
+
+void TactileFeatureExtractor::setGainScaledBackground() {
+  gain_bg_.resize(bg_.size());
+  for (std::size_t j = 0; j < bg_.size(); ++j) gain_bg_[j] = static_cast<float>(gain_[j % 3]) * bg_[j];
 }
 
 Eigen::Vector3d TactileFeatureExtractor::estimateGain(const std::vector<std::uint8_t>& rgb) {
@@ -147,10 +148,26 @@ double TactileFeatureExtractor::trackMarker(const Eigen::Vector2d& around, Eigen
 void TactileFeatureExtractor::setReferenceFrame(const std::vector<std::uint8_t>& rgb) {
   TWIN_DEMAND(static_cast<int>(rgb.size()) == grid_.pixels() * 3, "reference frame size");
   gain_ = estimateGain(rgb);
+  setGainScaledBackground();
   computeLumaRatio(rgb, gain_);
   const auto design = markerRestPositionsPx(grid_, optics_);
   rest_px_ = design;
   for (std::size_t m = 0; m < design.size(); ++m) rest_weight_[m] = trackMarker(design[m], rest_px_[m]);
+}
+
+Eigen::Vector3f TactileFeatureExtractor::blockRatioSums(const std::vector<std::uint8_t>& rgb, const float ig[3], int bx,
+                                                       int by) const {
+  const int W = grid_.width_px, u = kBlock * bx;
+  Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+  for (int v = kBlock * by; v < kBlock * (by + 1); ++v) {
+    const int j = 3 * (v * W + u);
+    for (int c = 0; c < 3; ++c) {
+      const float r0 = static_cast<float>(rgb[j + c]) * ig[c] * inv_bg_[j + c];
+      const float r1 = static_cast<float>(rgb[j + 3 + c]) * ig[c] * inv_bg_[j + 3 + c];
+      sum[c] += r0 + r1;
+    }
+  }
+  return sum;
 }
 
 void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag) {
@@ -164,35 +181,25 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
   diag.blocks_w = bw;
   diag.blocks_h = bh;
   diff_.assign(nb, 0.f);
-  ratio_.assign(static_cast<std::size_t>(nb) * 3, 0.f);
   const float ig[3] = {static_cast<float>(1.0 / gain[0]), static_cast<float>(1.0 / gain[1]), static_cast<float>(1.0 / gain[2])};
   const float dark = static_cast<float>(params_.dark_ratio);
 
   // One pass over the pixels, accumulated per 2 x 2 block; blocks with a dark pixel, and their
-  // neighbours, carry no photometric data (markValidBlocks).
+  // neighbours, carry no photometric data (markValidBlocks). The ratios to the background that the
+  // depth inversion needs are summed later, for contact blocks only.
   dark_.assign(nb, 0);
   // Per value, per pixel, then per block. The luma ratio is kept for the marker tracker.
   const int Wb = bw * B, n3 = 3 * Wb;
-  row_.resize(static_cast<std::size_t>(n3) * 5 + 2 * Wb);
-  float *ig_row = row_.data(), *g_row = ig_row + n3, *qv = g_row + n3, *dv = qv + n3, *rq = dv + n3;
-  float *dpix = rq + n3;
-  for (int j = 0; j < n3; ++j) {
-    ig_row[j] = ig[j % 3];
-    g_row[j] = static_cast<float>(gain[j % 3]);
-  }
+  row_.resize(static_cast<std::size_t>(n3) * 3 + Wb);
+  float *ig_row = row_.data(), *qv = ig_row + n3, *dv = qv + n3, *dpix = dv + n3;
+  for (int j = 0; j < n3; ++j) ig_row[j] = ig[j % 3];
   luma_ratio_.resize(grid_.pixels());
   for (int v = 0; v < bh * B; ++v) {
     const std::uint8_t* p = &rgb[3 * v * W];
-    const float* b = &bg_[3 * v * W];
-    const float* ib = &inv_bg_[3 * v * W];
-    const float* il = &inv_luma_[v * W];
     float* lr = &luma_ratio_[v * W];
-    rowValues(p, ig_row, g_row, b, ib, qv, rq, dv, n3);
-    rowPixels(qv, dv, il, lr, dpix, Wb);
-    float* diff = &diff_[(v / B) * bw];
-    float* ratio = &ratio_[3 * (v / B) * bw];
-    std::uint8_t* dk = &dark_[(v / B) * bw];
-    rowBlocks(dpix, rq, lr, dark, diff, ratio, dk, bw);
+    rowValues(p, ig_row, &gain_bg_[3 * v * W], qv, dv, n3);
+    rowPixels(qv, dv, &inv_luma_[v * W], lr, dpix, Wb);
+    rowBlocks(dpix, lr, dark, &diff_[(v / B) * bw], &dark_[(v / B) * bw], bw);
   }
   // Columns and rows outside the whole blocks are not in the pass; the tracker may still read them.
   if (Wb < W || bh * B < H) computeLumaRatio(rgb, gain);
@@ -222,7 +229,7 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
       sx += xc;
       sy += yc;
       if (valid_[k] == 0) continue;  // a marker-covered block: no photometric data, depth 0
-      const Eigen::Vector3d g = Eigen::Vector3d(ratio_[3 * k], ratio_[3 * k + 1], ratio_[3 * k + 2]) * (flat / (B * B));
+      const Eigen::Vector3d g = blockRatioSums(rgb, ig, bx, by).cast<double>() * (flat / (B * B));
       const Eigen::Vector3d vv = Linv_ * g;
       const double beta = -2.0 * A * vv.z(), gamma = vv.squaredNorm();
       const double disc = std::max(0.0, beta * beta - 4.0 * alpha * gamma);

@@ -80,6 +80,10 @@ class TactileFeatureExtractor {
 
  private:
   Eigen::Vector3d estimateGain(const std::vector<std::uint8_t>& rgb);
+  /// gain_bg_ = gain_ x background, per value: what the frame is compared with.
+  void setGainScaledBackground();
+  /// Block (bx, by)'s per-channel sums of value / (gain x background): the depth inversion's input.
+  Eigen::Vector3f blockRatioSums(const std::vector<std::uint8_t>& rgb, const float ig[3], int bx, int by) const;
   /// Dark-weighted centroid around `around`; returns the weight sum (0 = nothing found).
   /// luma_ratio_ = per-pixel luma / (gain-scaled background luma), of the frame being processed.
   void computeLumaRatio(const std::vector<std::uint8_t>& rgb, const Eigen::Vector3d& gain);
@@ -87,14 +91,14 @@ class TactileFeatureExtractor {
 
   TactileGrid grid_;
   TactileOptics optics_;
-  std::vector<float> bg_, inv_bg_, inv_luma_;
+  std::vector<float> bg_, inv_bg_, inv_luma_, gain_bg_;
   TactilePipelineParams params_;
   Eigen::Matrix3d Linv_;
   std::vector<Eigen::Vector2d> rest_px_;
   std::vector<double> rest_weight_;
   Eigen::Vector3d gain_ = Eigen::Vector3d::Ones();  // of the reference frame
   // Scratch, sized once.
-  std::vector<float> samples_, diff_, ratio_, row_, luma_ratio_;
+  std::vector<float> samples_, diff_, row_, luma_ratio_;
   std::vector<int> holes_;
   std::vector<std::uint8_t> valid_, dark_, filled_;
   BlockMaskScratch mask_scratch_;
