@@ -93,7 +93,8 @@ __attribute__((target("avx2"))) void noisyBlocksAvx2(const float* clean, std::ui
   _mm256_storeu_si256(reinterpret_cast<__m256i*>(lane + 8), b);
 }
 
-const bool kHaveAvx2 = __builtin_cpu_supports("avx2");
+// cpu_init first: this initialiser may run before libgcc's own CPU detection.
+const bool kHaveAvx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
 #endif
 
 void quantiseImage(const float* clean, std::uint8_t* out, int count, float sigma, std::uint64_t seed, bool allow_avx2) {
