@@ -19,11 +19,18 @@ double carryLoadOnWinklerGel(std::vector<float>& lifted_mm, int W, PixelBox& box
     clear();
     return 0.0;
   }
-  // The pixels within reach, as values p = reach - g > 0.
+  // The pixels within reach, as values p = reach - g > 0, and their sum: at c = 0 below all of
+  // them are pressed, so this pass is also the first Newton step's.
   scratch.clear();
+  double sum = 0;
   for (int v = in.v0; v <= in.v1; ++v)
-    for (int u = in.u0; u <= in.u1; ++u)
-      if (lifted_mm[v * W + u] > 0.f) scratch.push_back(lifted_mm[v * W + u]);
+    for (int u = in.u0; u <= in.u1; ++u) {
+      const float p = lifted_mm[v * W + u];
+      if (p > 0.f) {
+        scratch.push_back(p);
+        sum += p;
+      }
+    }
   // Find c = reach - delta with f(c) = sum(max(0, p - c)) - V = 0, V the indented volume per pixel
   // area. f is convex, piecewise linear and decreasing, so Newton's method from c = 0 (where f >= 0
   // unless the load is out of reach) climbs to the root without overshoot and ends when the set of
@@ -32,15 +39,18 @@ double carryLoadOnWinklerGel(std::vector<float>& lifted_mm, int W, PixelBox& box
   double c = 0.0;
   std::vector<float>& active = scratch;
   for (int iter = 0; iter < 64 && !active.empty(); ++iter) {
-    double sum = 0;
-    std::size_t kept = 0;
-    for (float p : active)
-      if (p > c) {
-        sum += p - c;
-        active[kept++] = p;
-      }
-    active.resize(kept);
-    if (kept == 0) break;
+    std::size_t kept = active.size();
+    if (iter > 0) {
+      sum = 0;
+      kept = 0;
+      for (float p : active)
+        if (p > c) {
+          sum += p - c;
+          active[kept++] = p;
+        }
+      active.resize(kept);
+      if (kept == 0) break;
+    }
     const double f = sum - V;
     const double step = f / static_cast<double>(kept);  // f' = -kept
     c += step;
