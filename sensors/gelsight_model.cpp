@@ -246,28 +246,9 @@ void GelSightModel::renderImage(std::vector<std::uint8_t>& rgb, bool with_noise)
   // Shading ratios only where the gel is deformed (and one pixel around, for the gradient's reach);
   // 1 elsewhere. Stored for the box only.
   const PixelBox sb = gel_box_.grown(1, W, H);
-  const int sbw = sb.empty() ? 0 : sb.u1 - sb.u0 + 1, sbh = sb.empty() ? 0 : sb.v1 - sb.v0 + 1;
-  shade_.assign(static_cast<std::size_t>(sbw) * sbh * 3, 1.f);
-  if (!sb.empty()) {
-    const float inv2s = static_cast<float>(0.5 / g.mm_per_px);
-    const std::vector<float>& h = truth_.gel_depth_mm;
-    shade_row_.resize(static_cast<std::size_t>(sbw) * 4);
-    float *gx = shade_row_.data(), *gy = gx + sbw, *dep = gy + sbw, *nbh = dep + sbw;
-    for (int v = sb.v0; v <= sb.v1; ++v) {
-      const float* hc = &h[v * W];
-      const float* hu = &h[std::max(v - 1, 0) * W];
-      const float* hd = &h[std::min(v + 1, H - 1) * W];
-      for (int u = sb.u0, k = 0; u <= sb.u1; ++u, ++k) {
-        const float hl = hc[std::max(u - 1, 0)], hr = hc[std::min(u + 1, W - 1)];
-        gx[k] = (hr - hl) * inv2s;  // x grows with u; y grows with -v
-        gy[k] = (hu[u] - hd[u]) * inv2s;
-        dep[k] = hc[u];
-        nbh[k] = hc[u] + hl + hr + hu[u] + hd[u];  // depths are >= 0: zero iff all five are
-      }
-      shader_.shadeRow(gx, gy, dep, nbh, sensitivity_.empty() ? nullptr : &sensitivity_[v * W + sb.u0], sbw,
-                       &shade_[3 * (v - sb.v0) * sbw]);
-    }
-  }
+  const int sbw = sb.empty() ? 0 : sb.u1 - sb.u0 + 1;
+  shader_.shadeBox(truth_.gel_depth_mm, W, H, g.mm_per_px, sb, sensitivity_.empty() ? nullptr : sensitivity_.data(),
+                   shade_);
   stage_ms_.shading = msSince(clock);
   const float led[3] = {static_cast<float>(dg.led_intensity[0]), static_cast<float>(dg.led_intensity[1]),
                         static_cast<float>(dg.led_intensity[2])};

@@ -142,7 +142,7 @@ class GelSightModel {
   Eigen::Vector2d shift_mm_ = Eigen::Vector2d::Zero();
   double angle_rad_ = 0;
   // Scratch.
-  std::vector<float> shear_x_, shear_y_, scratch_, image_f_, shade_, shade_row_, plane_;
+  std::vector<float> shear_x_, shear_y_, scratch_, image_f_, shade_, plane_;
   std::vector<float> load_scratch_;  // carryLoadOnWinklerGel's pressed pixels
   PixelBox gel_box_;
   // Marker factor of the current frame, kept incrementally: most markers sit at rest in most

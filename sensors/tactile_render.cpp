@@ -154,6 +154,36 @@ TWIN_VECTOR_CLONES void lightRatios(const TactileShadingConstants k, const float
   }
 }
 
+// One row's inputs to the shading from the height map's rows above (up), at (mid) and below (down),
+// over columns [u0, u1] (out index u - u0): central-difference slopes (x grows with u, y with -v),
+// the depth, and the sum of the pixel and its 4 neighbours (depths are >= 0, so it is zero iff all
+// five are). Columns beyond the image repeat its edge; the interior runs without clamping, so that
+// the loop vectorises.
+TWIN_VECTOR_CLONES
+void heightRowTerms(const float* __restrict up, const float* __restrict mid, const float* __restrict down, int W,
+                    int u0, int u1, float inv2s, float* __restrict gx, float* __restrict gy, float* __restrict dep,
+                    float* __restrict nbh) {
+  const auto clamped = [&](int u) {
+    const int k = u - u0;
+    const float hl = mid[std::max(u - 1, 0)], hr = mid[std::min(u + 1, W - 1)];
+    gx[k] = (hr - hl) * inv2s;
+    gy[k] = (up[u] - down[u]) * inv2s;
+    dep[k] = mid[u];
+    nbh[k] = mid[u] + hl + hr + up[u] + down[u];
+  };
+  const int a = std::max(u0, 1), b = std::min(u1, W - 2);
+  for (int u = u0; u < a && u <= u1; ++u) clamped(u);
+  for (int u = std::max(b + 1, u0); u <= u1; ++u) clamped(u);
+  float *ox = gx - u0, *oy = gy - u0, *od = dep - u0, *on = nbh - u0;
+  for (int u = a; u <= b; ++u) {
+    const float hl = mid[u - 1], hr = mid[u + 1];
+    ox[u] = (hr - hl) * inv2s;
+    oy[u] = (up[u] - down[u]) * inv2s;
+    od[u] = mid[u];
+    on[u] = mid[u] + hl + hr + up[u] + down[u];
+  }
+}
+
 using LightRatios = void (*)(const TactileShadingConstants, const float*, const float*, const float*, const float*,
                              const float*, int, float*, float*, float*);
 
@@ -199,6 +229,22 @@ void TactileShader::shadeRow(const float* slope_x, const float* slope_y, const f
     out[3 * i] = r[i];
     out[3 * i + 1] = g[i];
     out[3 * i + 2] = b[i];
+  }
+}
+
+void TactileShader::shadeBox(const std::vector<float>& height_mm, int W, int H, double mm_per_px, const PixelBox& box,
+                             const float* sensitivity, std::vector<float>& out) const {
+  const int bw = box.empty() ? 0 : box.u1 - box.u0 + 1, bh = box.empty() ? 0 : box.v1 - box.v0 + 1;
+  out.assign(static_cast<std::size_t>(bw) * bh * 3, 1.f);
+  if (box.empty()) return;
+  const float inv2s = static_cast<float>(0.5 / mm_per_px);
+  terms_.resize(static_cast<std::size_t>(bw) * 4);
+  float *gx = terms_.data(), *gy = gx + bw, *dep = gy + bw, *nbh = dep + bw;
+  for (int v = box.v0; v <= box.v1; ++v) {
+    const float* mid = &height_mm[v * W];
+    heightRowTerms(&height_mm[std::max(v - 1, 0) * W], mid, &height_mm[std::min(v + 1, H - 1) * W], W, box.u0, box.u1,
+                   inv2s, gx, gy, dep, nbh);
+    shadeRow(gx, gy, dep, nbh, sensitivity ? sensitivity + v * W + box.u0 : nullptr, bw, &out[3 * (v - box.v0) * bw]);
   }
 }
 

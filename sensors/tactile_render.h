@@ -74,12 +74,18 @@ class TactileShader {
   /// neighbourhood[i] == 0 (the pixel and its 4 neighbours untouched). sensitivity may be null (1).
   void shadeRow(const float* slope_x, const float* slope_y, const float* depth_mm, const float* neighbourhood,
                 const float* sensitivity, int n, float* out) const;
+  /// shadeRow over the pixels of `box` of a W x H height map (gel depth, mm; central differences,
+  /// the image's edge pixels repeated): out = box width x height x 3 values, row by row.
+  /// sensitivity: per pixel of the whole image, or null (1).
+  void shadeBox(const std::vector<float>& height_mm, int W, int H, double mm_per_px, const PixelBox& box,
+                const float* sensitivity, std::vector<float>& out) const;
 
  private:
   TactileShadingConstants k_;
   int light_ratios_bits_ = TactileShadingConstants::kPowBits;  // bits of the shininess
   mutable std::vector<float> ones_;    // the sensitivity of a uniform gel
   mutable std::vector<float> planes_;  // one row's ratios per channel, and its normals
+  mutable std::vector<float> terms_;   // one row's slopes, depths and neighbourhood sums
 };
 
 
