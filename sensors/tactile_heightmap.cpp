@@ -67,9 +67,9 @@ void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& in
     if (u0 > u1 || v0 > v1) continue;
     const float inv = 1.f / area;
     const float pa = lift - A.z(), pb = lift - B.z(), pc = lift - C.z();
-    PixelBox written;  // this triangle's, merged into `box` once
     for (int v = v0; v <= v1; ++v) {
       const float py = static_cast<float>(v);
+      int first = u1 + 1, last = u0 - 1;  // the row's written columns, added to the box once
       for (int u = u0; u <= u1; ++u) {
         const float px = static_cast<float>(u);
         // Barycentric weights; a small tolerance keeps shared edges free of cracks.
@@ -83,17 +83,18 @@ void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& in
         const int i = v * W + u;
         if (pen <= depth_mm[i]) continue;
         depth_mm[i] = pen;
-        written.add(u, v);
+        first = std::min(first, u);
+        last = u;
         if (with_shear) {
           const Eigen::Vector2f s = wa * in.shear_G_mm[t[0]] + wb * in.shear_G_mm[t[1]] + wc * in.shear_G_mm[t[2]];
           shear_x_mm[i] = s.x();
           shear_y_mm[i] = s.y();
         }
       }
-    }
-    if (!written.empty()) {
-      box.add(written.u0, written.v0);
-      box.add(written.u1, written.v1);
+      if (first <= last) {
+        box.add(first, v);
+        box.add(last, v);
+      }
     }
   }
 }

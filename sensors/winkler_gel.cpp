@@ -59,13 +59,22 @@ double carryLoadOnWinklerGel(std::vector<float>& lifted_mm, int W, PixelBox& box
   // c < 0: the load is beyond reach; every pixel within reach is deepened by the same -c.
   const float cf = static_cast<float>(c), capf = static_cast<float>(cap_mm);
   box = PixelBox{};
-  for (int v = in.v0; v <= in.v1; ++v)
+  for (int v = in.v0; v <= in.v1; ++v) {
+    int first = in.u1 + 1, last = in.u0 - 1;  // the row's pressed columns, added to the box once
     for (int u = in.u0; u <= in.u1; ++u) {
       float& x = lifted_mm[v * W + u];
       const float d = x > 0.f ? std::min(capf, x - cf) : 0.f;
       x = d > 0.f ? d : 0.f;
-      if (x > 0.f) box.add(u, v);
+      if (x > 0.f) {
+        first = std::min(first, u);
+        last = u;
+      }
     }
+    if (first <= last) {
+      box.add(first, v);
+      box.add(last, v);
+    }
+  }
   return reach_mm - c;
 }
 
