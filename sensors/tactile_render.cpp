@@ -235,7 +235,7 @@ void TactileShader::shadeRow(const float* slope_x, const float* slope_y, const f
 void TactileShader::shadeBox(const std::vector<float>& height_mm, int W, int H, double mm_per_px, const PixelBox& box,
                              const float* sensitivity, std::vector<float>& out) const {
   const int bw = box.empty() ? 0 : box.u1 - box.u0 + 1, bh = box.empty() ? 0 : box.v1 - box.v0 + 1;
-  out.assign(static_cast<std::size_t>(bw) * bh * 3, 1.f);
+  out.resize(static_cast<std::size_t>(bw) * bh * 3);  // every value is written below
   if (box.empty()) return;
   const float inv2s = static_cast<float>(0.5 / mm_per_px);
   terms_.resize(static_cast<std::size_t>(bw) * 4);
