@@ -52,7 +52,7 @@ struct TactileContactInput {
 struct PixelBox {
   int u0 = 0, v0 = 0, u1 = -1, v1 = -1;
   bool empty() const { return u1 < u0 || v1 < v0; }
-  /// Grows the box to hold pixel (u, v). Inline: the rasteriser and the gel call it per pixel.
+  /// Grows the box to hold pixel (u, v). Inline: the rasteriser and the gel call it per row.
   void add(int u, int v) {
     if (empty()) {
       u0 = u1 = u;
