@@ -11,6 +11,11 @@ add_library(twin_sensors ${TWIN_SENSORS_SOURCES})
 # here reads errno); the rest of the project stays at the build type's level.
 set_source_files_properties(image_noise.cpp tactile_block_mask.cpp tactile_features.cpp tactile_heightmap.cpp tactile_render.cpp gelsight_model.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3;-fno-math-errno>")
+# The camera's per-row depth kernels (640 x 480 pixels at 30 Hz) too; their selects on float
+# comparisons are if-converted only without trapping math (which changes no value), and their
+# AVX-512 clone must not fuse multiply-adds (vector_clones.h).
+set_source_files_properties(d435i_rows.cpp
+  PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off>")
 target_include_directories(twin_sensors PUBLIC ${CMAKE_SOURCE_DIR})
 # Only twin_core: the camera takes its scene as plain data (RenderScene) and no sensor source here
 # includes sim/ yet; add twin_sim (DESIGN.md allows a read-only view) when one does. libpng is

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "sensors/d435i_rows.h"
 
 namespace twin::sensors {
 namespace {
@@ -37,29 +38,6 @@ double inverseNormalCdf(double p) {
          (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
 }
 
-// Per-pixel Gaussian draws must cost about a nanosecond (a 640x480 frame needs ~1.2 million), so
-// Box-Muller per draw is out. Instead: 4096 equiprobable quantiles of N(0, 1) (a stratified picture
-// of the distribution out to 3.5 sigma, small enough to stay in L1), indexed by 12-bit slices of a
-// counter-based hash.
-constexpr int kGaussBits = 12;
-constexpr std::uint64_t kGaussMask = (1u << kGaussBits) - 1;
-const std::vector<float>& gaussianQuantiles() {
-  static const std::vector<float> table = [] {
-    std::vector<float> t(std::size_t{1} << kGaussBits);
-    for (std::size_t i = 0; i < t.size(); ++i) t[i] = static_cast<float>(inverseNormalCdf((i + 0.5) / t.size()));
-    return t;
-  }();
-  return table;
-}
-
-// splitmix64 of (seed, counter): independent 64-bit values per pixel, any order, no state.
-inline std::uint64_t hash64(std::uint64_t seed, std::uint64_t counter) {
-  std::uint64_t z = seed + (counter + 1) * 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
 double decodeSrgb(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
 double encodeSrgb(double c) {
   c = std::clamp(c, 0.0, 1.0);
@@ -67,6 +45,19 @@ double encodeSrgb(double c) {
 }
 
 }  // namespace
+
+// Per-pixel Gaussian draws must cost about a nanosecond (a 640x480 frame needs ~1.2 million), so
+// Box-Muller per draw is out. Instead: 4096 equiprobable quantiles of N(0, 1) (a stratified picture
+// of the distribution out to 3.5 sigma, small enough to stay in L1), indexed by 12-bit slices of a
+// counter-based hash (d435i_rows.h).
+const std::vector<float>& depthNoiseQuantiles() {
+  static const std::vector<float> table = [] {
+    std::vector<float> t(std::size_t{1} << d435i_rows::kGaussBits);
+    for (std::size_t i = 0; i < t.size(); ++i) t[i] = static_cast<float>(inverseNormalCdf((i + 0.5) / t.size()));
+    return t;
+  }();
+  return table;
+}
 
 CameraSettings::CameraSettings() : intrinsics(d435iIntrinsics(640, 480)) {}
 
@@ -171,75 +162,52 @@ void D435iModel::applyDepth(const RenderOutput& render, std::uint64_t seed, std:
       depth_mm[i] = Z[i] > 0 ? static_cast<std::uint16_t>(std::clamp(std::lround(Z[i] * 1000.0), 1L, 65535L)) : 0;
     return;
   }
-  const std::vector<float>& gauss = gaussianQuantiles();
+  d435i_rows::DepthPixelParams p;
+  const float* gauss = depthNoiseQuantiles().data();
+  p.z_min = static_cast<float>(z_min_m_);
+  p.z_max = static_cast<float>(d.max_range_m);
+  p.noise_k = static_cast<float>(noise_k_);
+  p.edge_rel = static_cast<float>(d.edge_discontinuity);
+  p.ret_hi = static_cast<float>(d.dark_return_hi);
+  p.inv_ret_span = 1.0f / static_cast<float>(d.dark_return_hi - d.dark_return_lo);
+  p.spec_thr = static_cast<int>(std::ceil(d.specular_threshold * 255.0 - 1e-9));
+  p.cos_mirror = static_cast<float>(std::cos(d.specular_mirror_deg * kPi / 180.0));
+  p.cos_grazing = static_cast<float>(std::cos(d.specular_grazing_deg * kPi / 180.0));
   const float fB = static_cast<float>(f_px_ * d.baseline_m);
-  const float z_min = static_cast<float>(z_min_m_), z_max = static_cast<float>(d.max_range_m);
-  const float k = static_cast<float>(noise_k_);
-  const float rel = static_cast<float>(d.edge_discontinuity);
   const int band = std::max(0, d.edge_band_px);
-  const float ret_lo = static_cast<float>(d.dark_return_lo), ret_hi = static_cast<float>(d.dark_return_hi);
-  const float inv_ret_span = 1.0f / (ret_hi - ret_lo);
-  const int spec_thr = static_cast<int>(std::ceil(d.specular_threshold * 255.0 - 1e-9));
-  const float cos_mirror = static_cast<float>(std::cos(d.specular_mirror_deg * kPi / 180.0));
-  const float cos_grazing = static_cast<float>(std::cos(d.specular_grazing_deg * kPi / 180.0));
   std::vector<std::uint8_t> occluded(static_cast<std::size_t>(W));
+  d435i_rows::StereoScratch stereo;
+  std::vector<float> normal(static_cast<std::size_t>(W)), uniform(static_cast<std::size_t>(W));
 
   for (int y = 0; y < H; ++y) {
     const float* zr = Z + static_cast<std::size_t>(y) * W;
-    // Stereo occlusion, exact per row: the right imager sees the point at column u at
-    // x_r = u - f*B/Z(u). It is hidden if a point further right in the left image lands at or left
-    // of x_r (a nearer surface covers it), and out of view if x_r < -0.5 (the left invalid band).
-    std::fill(occluded.begin(), occluded.end(), 0);
-    if (d.stereo_occlusion) {
-      float min_xr_right = std::numeric_limits<float>::infinity();
-      for (int u = W - 1; u >= 0; --u) {
-        const float z = zr[u];
-        if (z <= 0) continue;
-        const float xr = static_cast<float>(u) - fB / z;
-        if (xr > min_xr_right + 1e-3f || xr < -0.5f) occluded[static_cast<std::size_t>(u)] = 1;
-        min_xr_right = std::min(min_xr_right, xr);
-      }
-    }
+    if (d.stereo_occlusion) d435i_rows::stereoOcclusionRow(zr, W, fB, stereo, occluded.data());
     const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(W);
+    d435i_rows::depthDrawsRow(seed, row, gauss, {normal.data(), uniform.data()}, W);
     const std::uint8_t* mat = render.material.data() + 4 * row;
     std::uint16_t* out_row = depth_mm.data() + row;
-    for (int u = 0; u < W; ++u) {
-      const float z = zr[u];
-      std::uint16_t out = 0;
-      if (z > 0 && z >= z_min && z <= z_max && !occluded[static_cast<std::size_t>(u)]) {
-        const std::uint64_t r = hash64(seed, row + static_cast<std::size_t>(u));
-        const std::uint8_t* m = mat + 4 * u;
-        bool valid = true;
-        // Weak IR return: a stochastic dropout ramp, so marginal surfaces get speckled holes.
-        const float ir_return = m[0] * (255 - m[1]) * m[2] * (1.0f / (255.0f * 255.0f * 255.0f));
-        const float p_drop = (ret_hi - ir_return) * inv_ret_span;  // <= 0: never, >= 1: always
-        const float u01 = static_cast<float>((r >> 32) & 0xffff) * (1.0f / 65536.0f);
-        if (u01 < p_drop) valid = false;
-        const float cos_i = m[2] * (1.0f / 255.0f);
-        if (m[1] >= spec_thr && (cos_i > cos_mirror || cos_i < cos_grazing)) valid = false;
-        // Far side of a depth edge: the correlation window sees both surfaces.
-        const float thr = z - rel * z;
-        if (valid && band == 1 && u > 0 && u < W - 1 && y > 0 && y < H - 1) {
-          const float* zp = zr + u;  // interior fast path: the four neighbours without bounds checks
-          auto nearer = [thr](float zn) { return zn > 0 && zn < thr; };
-          if (nearer(zp[-1]) || nearer(zp[1]) || nearer(zp[-W]) || nearer(zp[W])) valid = false;
-        } else {
-          for (int b = 1; valid && b <= band; ++b) {
-          auto nearer = [&](int uu, int yy) {
-            if (uu < 0 || uu >= W || yy < 0 || yy >= H) return false;
-            const float zn = Z[static_cast<std::size_t>(yy) * W + uu];
-            return zn > 0 && zn < thr;
-          };
-          if (nearer(u - b, y) || nearer(u + b, y) || nearer(u, y - b) || nearer(u, y + b)) valid = false;
-          }
-        }
-        if (valid) {
-          // Round half up; the value is positive (z >= z_min > 0 and the noise is < 4.3 sigma).
-          const float mm = (z + k * z * z * gauss[r & kGaussMask]) * 1000.0f + 0.5f;
-          out = static_cast<std::uint16_t>(std::clamp(mm, 1.0f, 65535.0f));
-        }
+    // Far side of a depth edge: the correlation window sees both surfaces. The common case (a
+    // one-pixel band, away from the image border) runs vectorised; the rest pixel by pixel.
+    auto pixelByPixel = [&](int u) {
+      const float z = zr[u], thr = z - p.edge_rel * z;
+      bool edge = false;
+      for (int b = 1; !edge && b <= band; ++b) {
+        auto nearer = [&](int uu, int yy) {
+          if (uu < 0 || uu >= W || yy < 0 || yy >= H) return false;
+          const float zn = Z[static_cast<std::size_t>(yy) * W + uu];
+          return zn > 0 && zn < thr;
+        };
+        edge = nearer(u - b, y) || nearer(u + b, y) || nearer(u, y - b) || nearer(u, y + b);
       }
-      out_row[u] = out;
+      const std::size_t i = static_cast<std::size_t>(u);
+      out_row[u] = d435i_rows::depthValue(z, normal[i], uniform[i], mat + 4 * u, occluded[i] != 0 || edge, p);
+    };
+    if (band == 1 && y > 0 && y < H - 1 && W > 2) {
+      d435i_rows::depthRowInterior(zr, W, normal.data(), uniform.data(), mat, occluded.data(), p, 1, W - 1, out_row);
+      pixelByPixel(0);
+      pixelByPixel(W - 1);
+    } else {
+      for (int u = 0; u < W; ++u) pixelByPixel(u);
     }
   }
 }
@@ -260,7 +228,7 @@ void D435iModel::applyRgb(const RenderOutput& render, std::uint64_t seed, std::v
   }
   const std::uint8_t* lut = rgb_lut_.data();
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint64_t r = hash64(seed, i);
+    const std::uint64_t r = d435i_rows::hash64(seed, i);
     const std::uint8_t* p = src + 4 * i;
     std::uint8_t* q = dst + 3 * i;
     q[0] = lut[(static_cast<std::size_t>(p[0]) << 8) | (r & 0xff)];

@@ -84,6 +84,9 @@ double stereoFocalPx(const CameraSettings& s);
 double depthNoiseRms_m(double z_m, const CameraSettings& s);
 /// Minimum range, metres: explicit, or f*B/max_disparity.
 double minRange_m(const CameraSettings& s);
+/// The depth noise's standard normal draws: 2^12 equiprobable quantiles of N(0, 1), indexed by
+/// 12 bits of a per-pixel hash (d435i_rows.h).
+const std::vector<float>& depthNoiseQuantiles();
 /// Linear RGB (green = 1) of a black body at `kelvin`, from Tanner Helland's fit (1000-40000 K).
 Eigen::Vector3f blackbodyRgb(double kelvin);
 

@@ -4,8 +4,15 @@
 // function multi-versioning). Both clones give bit-identical results, so traces do not depend on
 // the CPU: each output value is computed on its own with the same operations in the same order, and
 // the avx2 target brings no fused multiply-add. Elsewhere (other compilers or CPUs) it is empty.
+//
+// TWIN_INTEGER_CLONES adds an x86-64-v4 (AVX-512) clone, for loops whose cost is 64-bit integer
+// multiplies (one instruction there, three with AVX2). Use it only where the float work is single
+// operations that no fused multiply-add can change (x86-64-v4 brings FMA), and where the file is
+// also compiled with -ffp-contract=off.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
 #define TWIN_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#define TWIN_INTEGER_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
 #define TWIN_VECTOR_CLONES
+#define TWIN_INTEGER_CLONES
 #endif
