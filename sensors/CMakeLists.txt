@@ -6,15 +6,16 @@ pkg_check_modules(GLESV2 REQUIRED IMPORTED_TARGET glesv2)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 
 add_library(twin_sensors ${TWIN_SENSORS_SOURCES})
-# The tactile pads' per-pixel loops (2 x 76,800 pixels at 30 Hz) are written for the vectoriser,
-# which GCC runs fully only at -O3 (and, for loops with a square root, only without errno: nothing
-# here reads errno); the rest of the project stays at the build type's level.
-set_source_files_properties(image_noise.cpp tactile_block_mask.cpp tactile_features.cpp tactile_heightmap.cpp tactile_render.cpp gelsight_model.cpp
-  PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3;-fno-math-errno>")
-# The camera's per-row depth kernels (640 x 480 pixels at 30 Hz) too; their selects on float
-# comparisons are if-converted only without trapping math (which changes no value), and their
-# AVX-512 clone must not fuse multiply-adds (vector_clones.h).
-set_source_files_properties(d435i_rows.cpp
+# The tactile pads' per-pixel loops (2 x 76,800 pixels at 30 Hz) and the camera's depth rows
+# (640 x 480) are written for the vectoriser, which GCC runs fully only at -O3, for loops with a
+# square root only without errno (nothing here reads errno), and for selects on float comparisons
+# only without trapping math (no value changes: floating-point exceptions are not trapped here).
+# No fused multiply-adds, which would change values between CPUs (vector_clones.h). The rest of
+# the project stays at the build type's level. The rasteriser keeps trapping math: without it the
+# indentation stage took 0.07 ms longer (three interleaved pairs of `twin bench --tactile`).
+set_source_files_properties(tactile_heightmap.cpp PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3;-fno-math-errno>")
+set_source_files_properties(image_noise.cpp tactile_block_mask.cpp tactile_features.cpp
+  tactile_render.cpp gelsight_model.cpp d435i_rows.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off>")
 target_include_directories(twin_sensors PUBLIC ${CMAKE_SOURCE_DIR})
 # Only twin_core: the camera takes its scene as plain data (RenderScene) and no sensor source here

@@ -50,6 +50,36 @@ void rowBlocks(const float* __restrict pixel_diff, const float* __restrict luma_
   }
 }
 
+
+// The photometric inversion's constants (tactile_features.h, "depth"): the inverse light matrix,
+// row-major, and the quadratic's terms.
+struct ShadingInversion {
+  double Linv[9];
+  double scale;   // ratio sum -> g_c = ratio_c * S_flat
+  double A, alpha, r0, offset_mm;
+};
+
+// Depth (mm) of n contact blocks from their per-channel ratio sums, in double precision, one block
+// per lane: the same operations, in the same order, as a block taken alone. Square roots take a
+// safe argument where the result is not used, so every block takes the same path.
+TWIN_VECTOR_CLONES
+void invertShading(const float* __restrict s0, const float* __restrict s1, const float* __restrict s2, int n,
+                   const ShadingInversion& q, float* __restrict depth_mm) {
+  const ShadingInversion p = q;  // a local copy: the compiler need not reload it after each store
+  for (int i = 0; i < n; ++i) {
+    const double g0 = static_cast<double>(s0[i]) * p.scale, g1 = static_cast<double>(s1[i]) * p.scale,
+                 g2 = static_cast<double>(s2[i]) * p.scale;
+    const double v0 = p.Linv[0] * g0 + p.Linv[1] * g1 + p.Linv[2] * g2;
+    const double v1 = p.Linv[3] * g0 + p.Linv[4] * g1 + p.Linv[5] * g2;
+    const double v2 = p.Linv[6] * g0 + p.Linv[7] * g1 + p.Linv[8] * g2;
+    const double beta = -2.0 * p.A * v2, gamma = v0 * v0 + v1 * v1 + v2 * v2;
+    const double disc = std::max(0.0, beta * beta - 4.0 * p.alpha * gamma);
+    const double att = (-beta - std::sqrt(disc)) / (2.0 * p.alpha);
+    const bool lit = att > 0;
+    const double d = lit ? p.r0 * (1.0 - 1.0 / std::sqrt(lit ? att : 1.0)) : 0.0;
+    depth_mm[i] = static_cast<float>(std::max(0.0, d + p.offset_mm));
+  }
+}
 }  // namespace
 
 double calibrateNormalForce(const std::vector<NormalForceSample>& samples) {
@@ -210,16 +240,25 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
   const float thr_sum = static_cast<float>(params_.contact_threshold_dn) * static_cast<float>(B * B);
   contactMaskFromBlocks(diff_.data(), valid_.data(), bw, bh, thr_sum, mask_scratch_, mask);
 
-  // Photometric depth inversion per contact block.
+  // Photometric depth inversion per contact block: the blocks' ratio sums gathered first, then
+  // inverted together (vectorised).
   const Eigen::Matrix3d L = tactileLightDirections(optics_);
   const double s = L(0, 2), K = optics_.diffuse, A = optics_.ambient / s;
   const double flat = optics_.ambient + optics_.diffuse * s;
-  const double alpha = A * A - K * K;  // < 0, checked in the constructor
-  const double r0 = optics_.light_distance_mm;
+  ShadingInversion inv;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) inv.Linv[3 * r + c] = Linv_(r, c);
+  inv.scale = flat / (B * B);
+  inv.A = A;
+  inv.alpha = A * A - K * K;  // < 0, checked in the constructor
+  inv.r0 = optics_.light_distance_mm;
+  inv.offset_mm = params_.depth_offset_mm;
   diag.depth_blocks_mm.assign(nb, 0.f);
   const double block_area_mm2 = B * B * grid_.mm_per_px * grid_.mm_per_px;
   int count = 0;
   double sx = 0, sy = 0;
+  lit_blocks_.clear();
+  for (auto& row : ratio_sums_) row.clear();
   for (int by = 0; by < bh; ++by)
     for (int bx = 0; bx < bw; ++bx) {
       const int k = by * bw + bx;
@@ -229,15 +268,14 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
       sx += xc;
       sy += yc;
       if (valid_[k] == 0) continue;  // a marker-covered block: no photometric data, depth 0
-      const Eigen::Vector3d g = blockRatioSums(rgb, ig, bx, by).cast<double>() * (flat / (B * B));
-      const Eigen::Vector3d vv = Linv_ * g;
-      const double beta = -2.0 * A * vv.z(), gamma = vv.squaredNorm();
-      const double disc = std::max(0.0, beta * beta - 4.0 * alpha * gamma);
-      const double att = (-beta - std::sqrt(disc)) / (2.0 * alpha);
-      double d = att > 0 ? r0 * (1.0 - 1.0 / std::sqrt(att)) : 0.0;
-      d = std::max(0.0, d + params_.depth_offset_mm);
-      diag.depth_blocks_mm[k] = static_cast<float>(d);
+      lit_blocks_.push_back(k);
+      const Eigen::Vector3f sums = blockRatioSums(rgb, ig, bx, by);
+      for (int c = 0; c < 3; ++c) ratio_sums_[c].push_back(sums[c]);
     }
+  const int n_lit = static_cast<int>(lit_blocks_.size());
+  lit_depth_mm_.resize(static_cast<std::size_t>(n_lit));
+  invertShading(ratio_sums_[0].data(), ratio_sums_[1].data(), ratio_sums_[2].data(), n_lit, inv, lit_depth_mm_.data());
+  for (int i = 0; i < n_lit; ++i) diag.depth_blocks_mm[lit_blocks_[i]] = lit_depth_mm_[i];
   // Marker-covered contact blocks have no photometric depth: fill them from their neighbours
   // (inpainting, inward from the hole's rim), so markers do not dent the integral.
   holes_.clear();

@@ -99,7 +99,8 @@ class TactileFeatureExtractor {
   Eigen::Vector3d gain_ = Eigen::Vector3d::Ones();  // of the reference frame
   // Scratch, sized once.
   std::vector<float> samples_, diff_, row_, luma_ratio_;
-  std::vector<int> holes_;
+  std::vector<int> holes_, lit_blocks_;  // lit: contact blocks with photometric data
+  std::vector<float> ratio_sums_[3], lit_depth_mm_;
   std::vector<std::uint8_t> valid_, dark_, filled_;
   BlockMaskScratch mask_scratch_;
 };
