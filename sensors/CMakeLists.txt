@@ -15,7 +15,7 @@ add_library(twin_sensors ${TWIN_SENSORS_SOURCES})
 # indentation stage took 0.07 ms longer (three interleaved pairs of `twin bench --tactile`).
 set_source_files_properties(tactile_heightmap.cpp PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3;-fno-math-errno>")
 set_source_files_properties(image_noise.cpp tactile_block_mask.cpp tactile_features.cpp
-  tactile_render.cpp gelsight_model.cpp d435i_rows.cpp
+  tactile_render.cpp gelsight_model.cpp d435i_rows.cpp winkler_gel.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off>")
 target_include_directories(twin_sensors PUBLIC ${CMAKE_SOURCE_DIR})
 # Only twin_core: the camera takes its scene as plain data (RenderScene) and no sensor source here

@@ -327,7 +327,7 @@ TactileMsg GelSightModel::sense(TimeUs capture_us, const TactileContactInput& co
       rasterizeIndentation(g, contact, 2 * t_gel, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box, reach);
       if (truth_.contact_box.empty() && reach < t_gel) continue;
       truth_.approach_mm = carryLoadOnWinklerGel(truth_.depth_mm, W, truth_.contact_box, reach, t_gel, contact.normal_load_N,
-                                                 defaultNormalForceK(params_.gel), g.mm_per_px * g.mm_per_px, load_scratch_);
+                                                 defaultNormalForceK(params_.gel), g.mm_per_px * g.mm_per_px);
       truth_.reach_mm = reach;
       if (truth_.approach_mm < reach || reach >= t_gel) break;
     }

@@ -143,7 +143,6 @@ class GelSightModel {
   double angle_rad_ = 0;
   // Scratch.
   std::vector<float> shear_x_, shear_y_, scratch_, image_f_, shade_, plane_;
-  std::vector<float> load_scratch_;  // carryLoadOnWinklerGel's pressed pixels
   PixelBox gel_box_;
   // Marker factor of the current frame, kept incrementally: most markers sit at rest in most
   // frames, so only the boxes of moved markers are re-stamped (and restored the frame after).

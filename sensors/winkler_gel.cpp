@@ -2,13 +2,106 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include "core/error.h"
+#include "sensors/vector_clones.h"
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#include <immintrin.h>
+#define TWIN_WINKLER_AVX2 1
+#else
+#define TWIN_WINKLER_AVX2 0
+#endif
 
 namespace twin {
+namespace {
+
+// Newton's sums in eight lanes, each adding its own values in a fixed order, so the result does not
+// depend on the CPU (GCC's vectoriser leaves this loop scalar and branchy: the AVX2 path below
+// does the same operations on two 4-lane registers).
+constexpr int kLanes = 8;
+
+LevelSums reduceLanes(const double s[kLanes], const double k[kLanes]) {
+  LevelSums r;
+  r.sum = ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+  r.count = static_cast<int>(((k[0] + k[1]) + (k[2] + k[3])) + ((k[4] + k[5]) + (k[6] + k[7])));
+  return r;
+}
+
+void lanesPortable(const float* p, int whole, double c, double s[kLanes], double k[kLanes]) {
+  for (int i = 0; i < whole; i += kLanes)
+    for (int j = 0; j < kLanes; ++j) {
+      const double x = static_cast<double>(p[i + j]) - c;
+      s[j] += x > 0 ? x : 0.0;
+      k[j] += x > 0 ? 1.0 : 0.0;
+    }
+}
+
+#if TWIN_WINKLER_AVX2
+__attribute__((target("avx2"))) void lanesAvx2(const float* p, int whole, double c, double s[kLanes], double k[kLanes]) {
+  const __m256d cv = _mm256_set1_pd(c), zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
+  __m256d s_lo = _mm256_loadu_pd(s), s_hi = _mm256_loadu_pd(s + 4);
+  __m256d k_lo = _mm256_loadu_pd(k), k_hi = _mm256_loadu_pd(k + 4);
+  for (int i = 0; i < whole; i += kLanes) {
+    const __m256 v = _mm256_loadu_ps(p + i);
+    const __m256d x_lo = _mm256_sub_pd(_mm256_cvtps_pd(_mm256_castps256_ps128(v)), cv);
+    const __m256d x_hi = _mm256_sub_pd(_mm256_cvtps_pd(_mm256_extractf128_ps(v, 1)), cv);
+    const __m256d above_lo = _mm256_cmp_pd(x_lo, zero, _CMP_GT_OQ), above_hi = _mm256_cmp_pd(x_hi, zero, _CMP_GT_OQ);
+    s_lo = _mm256_add_pd(s_lo, _mm256_and_pd(x_lo, above_lo));  // x or +0, as the portable select
+    s_hi = _mm256_add_pd(s_hi, _mm256_and_pd(x_hi, above_hi));
+    k_lo = _mm256_add_pd(k_lo, _mm256_and_pd(one, above_lo));
+    k_hi = _mm256_add_pd(k_hi, _mm256_and_pd(one, above_hi));
+  }
+  _mm256_storeu_pd(s, s_lo);
+  _mm256_storeu_pd(s + 4, s_hi);
+  _mm256_storeu_pd(k, k_lo);
+  _mm256_storeu_pd(k + 4, k_hi);
+}
+
+// cpu_init first: this initialiser may run before libgcc's own CPU detection.
+const bool kHaveAvx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
+#endif
+
+// The gel depth of one row's values p = reach - g at level c: p - c, capped, where positive.
+TWIN_VECTOR_CLONES
+void pressRow(float* __restrict x, int n, float c, float cap) {
+  for (int i = 0; i < n; ++i) {
+    const float d = x[i] > 0.f ? std::min(cap, x[i] - c) : 0.f;
+    x[i] = d > 0.f ? d : 0.f;
+  }
+}
+
+}  // namespace
+
+LevelSums sumsAboveLevel(const float* image, int W, const PixelBox& box, double c, bool allow_avx2) {
+  double s[kLanes] = {}, k[kLanes] = {};
+  if (box.empty()) return reduceLanes(s, k);
+#if TWIN_WINKLER_AVX2
+  const bool avx2 = allow_avx2 && kHaveAvx2;
+#else
+  const bool avx2 = (static_cast<void>(allow_avx2), false);
+#endif
+  const int n = box.u1 - box.u0 + 1, whole = n - n % kLanes;
+  for (int v = box.v0; v <= box.v1; ++v) {
+    const float* p = image + static_cast<std::ptrdiff_t>(v) * W + box.u0;
+#if TWIN_WINKLER_AVX2
+    if (avx2)
+      lanesAvx2(p, whole, c, s, k);
+    else
+#endif
+      lanesPortable(p, whole, c, s, k);
+    for (int i = whole; i < n; ++i) {  // the row's last values go to the first lanes
+      const double x = static_cast<double>(p[i]) - c;
+      s[i - whole] += x > 0 ? x : 0.0;
+      k[i - whole] += x > 0 ? 1.0 : 0.0;
+    }
+  }
+  return reduceLanes(s, k);
+}
 
 double carryLoadOnWinklerGel(std::vector<float>& lifted_mm, int W, PixelBox& box, double reach_mm, double cap_mm,
-                             double load_N, double k_N_per_mm3, double pixel_area_mm2, std::vector<float>& scratch) {
+                             double load_N, double k_N_per_mm3, double pixel_area_mm2) {
   TWIN_DEMAND(k_N_per_mm3 > 0 && pixel_area_mm2 > 0 && reach_mm > 0, "Winkler gel needs k, pixel area and reach > 0");
   const PixelBox in = box;
   const auto clear = [&] {
@@ -19,61 +112,33 @@ double carryLoadOnWinklerGel(std::vector<float>& lifted_mm, int W, PixelBox& box
     clear();
     return 0.0;
   }
-  // The pixels within reach, as values p = reach - g > 0, and their sum: at c = 0 below all of
-  // them are pressed, so this pass is also the first Newton step's.
-  scratch.clear();
-  double sum = 0;
-  for (int v = in.v0; v <= in.v1; ++v)
-    for (int u = in.u0; u <= in.u1; ++u) {
-      const float p = lifted_mm[v * W + u];
-      if (p > 0.f) {
-        scratch.push_back(p);
-        sum += p;
-      }
-    }
-  // Find c = reach - delta with f(c) = sum(max(0, p - c)) - V = 0, V the indented volume per pixel
-  // area. f is convex, piecewise linear and decreasing, so Newton's method from c = 0 (where f >= 0
-  // unless the load is out of reach) climbs to the root without overshoot and ends when the set of
-  // pressed pixels stops changing; pixels left below c never return and are dropped as it goes.
+  // The pixels within reach hold p = reach - g > 0. Find c = reach - delta with
+  // f(c) = sum(max(0, p - c)) - V = 0, V the indented volume per pixel area. f is convex, piecewise
+  // linear and decreasing, so Newton's method from c = 0 (where f >= 0 unless the load is out of
+  // reach) climbs to the root without overshoot and ends when the set of pressed pixels stops
+  // changing.
   const double V = load_N / (k_N_per_mm3 * pixel_area_mm2);
   double c = 0.0;
-  std::vector<float>& active = scratch;
-  for (int iter = 0; iter < 64 && !active.empty(); ++iter) {
-    std::size_t kept = active.size();
-    if (iter > 0) {
-      sum = 0;
-      kept = 0;
-      for (float p : active)
-        if (p > c) {
-          sum += p - c;
-          active[kept++] = p;
-        }
-      active.resize(kept);
-      if (kept == 0) break;
-    }
-    const double f = sum - V;
-    const double step = f / static_cast<double>(kept);  // f' = -kept
+  for (int iter = 0; iter < 64; ++iter) {
+    const LevelSums above = sumsAboveLevel(lifted_mm.data(), W, in, c);
+    if (above.count == 0) break;
+    const double step = (above.sum - V) / static_cast<double>(above.count);  // f' = -count
     c += step;
     if (std::abs(step) <= 1e-9 * reach_mm) break;
   }
   // c < 0: the load is beyond reach; every pixel within reach is deepened by the same -c.
   const float cf = static_cast<float>(c), capf = static_cast<float>(cap_mm);
   box = PixelBox{};
+  const int n = in.u1 - in.u0 + 1;
   for (int v = in.v0; v <= in.v1; ++v) {
-    int first = in.u1 + 1, last = in.u0 - 1;  // the row's pressed columns, added to the box once
-    for (int u = in.u0; u <= in.u1; ++u) {
-      float& x = lifted_mm[v * W + u];
-      const float d = x > 0.f ? std::min(capf, x - cf) : 0.f;
-      x = d > 0.f ? d : 0.f;
-      if (x > 0.f) {
-        first = std::min(first, u);
-        last = u;
-      }
-    }
-    if (first <= last) {
-      box.add(first, v);
-      box.add(last, v);
-    }
+    float* row = lifted_mm.data() + static_cast<std::ptrdiff_t>(v) * W + in.u0;
+    pressRow(row, n, cf, capf);
+    int first = 0, last = n - 1;  // the row's pressed columns, added to the box once
+    while (first < n && !(row[first] > 0.f)) ++first;
+    if (first == n) continue;
+    while (!(row[last] > 0.f)) --last;
+    box.add(in.u0 + first, v);
+    box.add(in.u0 + last, v);
   }
   return reach_mm - c;
 }

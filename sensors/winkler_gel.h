@@ -21,6 +21,15 @@ namespace twin {
 /// is then no longer exact, and the gel has bottomed out long before (reach = gel thickness).
 /// load_N <= 0 clears the image and returns 0. Needs k > 0 and pixel_area_mm2 > 0.
 double carryLoadOnWinklerGel(std::vector<float>& lifted_mm, int W, PixelBox& box, double reach_mm, double cap_mm,
-                             double load_N, double k_N_per_mm3, double pixel_area_mm2, std::vector<float>& scratch);
+                             double load_N, double k_N_per_mm3, double pixel_area_mm2);
+
+/// Newton's sums of the solve: over the pixels p of `box` (image width W) with p > c, the sum of
+/// p - c (in double) and their count. The same bits with and without AVX2 (allow_avx2 = false
+/// forces the portable path, for the test that says so).
+struct LevelSums {
+  double sum = 0;
+  int count = 0;
+};
+LevelSums sumsAboveLevel(const float* image, int W, const PixelBox& box, double c, bool allow_avx2 = true);
 
 }  // namespace twin

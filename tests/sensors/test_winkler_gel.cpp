@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 
@@ -28,9 +29,9 @@ Pressed press(const TactileGrid& g, const std::function<double(double, double)>&
   const double hx = 0.5 * g.widthMm(), hy = 0.5 * g.heightMm();
   TactileContactInput in = makeHeightFieldMesh(gap, -hx, hx, -hy, hy, 321, 241);
   Pressed out;
-  std::vector<float> sx, sy, scratch;
+  std::vector<float> sx, sy;
   rasterizeIndentation(g, in, 2 * reach, out.depth, sx, sy, out.box, reach);
-  out.delta = carryLoadOnWinklerGel(out.depth, g.width_px, out.box, reach, reach, load_N, kK, g.mm_per_px * g.mm_per_px, scratch);
+  out.delta = carryLoadOnWinklerGel(out.depth, g.width_px, out.box, reach, reach, load_N, kK, g.mm_per_px * g.mm_per_px);
   return out;
 }
 
@@ -149,4 +150,36 @@ TEST(WinklerGel, ABroadFlatFacePressingMostOfTheFieldIsReadAsItsLoad) {
     EXPECT_NEAR(m.normal_force_estimate_N / F, 1.0, 0.05) << F;
     EXPECT_GT(m.contact_area_mm2, 240.0) << F;
   }
+}
+
+TEST(WinklerGel, NewtonSumsAreTheSameBitsWithAndWithoutAvx2AndMatchAPlainSum) {
+  // A box with a width that leaves a tail in every row, values on both sides of the level.
+  const int W = 37, H = 9;
+  std::vector<float> img(W * H);
+  std::uint32_t x = 12345;
+  for (float& v : img) {
+    x = x * 1664525u + 1013904223u;
+    v = static_cast<float>(x >> 8) / static_cast<float>(1u << 24) - 0.25f;  // [-0.25, 0.75)
+  }
+  PixelBox box;
+  box.u0 = 2;
+  box.u1 = 32;  // 31 columns: 3 lanes of 8 and a tail of 7
+  box.v0 = 1;
+  box.v1 = 7;
+  for (double c : {0.0, 0.1, 0.37, 0.8}) {
+    const LevelSums fast = sumsAboveLevel(img.data(), W, box, c);
+    const LevelSums portable = sumsAboveLevel(img.data(), W, box, c, false);
+    EXPECT_EQ(fast.count, portable.count);
+    EXPECT_EQ(fast.sum, portable.sum) << "c = " << c;  // bit for bit
+    double sum = 0;
+    int count = 0;
+    for (int v = box.v0; v <= box.v1; ++v)
+      for (int u = box.u0; u <= box.u1; ++u) {
+        const double p = img[v * W + u];
+        if (p > c) sum += p - c, ++count;
+      }
+    EXPECT_EQ(fast.count, count);
+    EXPECT_NEAR(fast.sum, sum, 1e-12 * (1 + sum));
+  }
+  EXPECT_EQ(sumsAboveLevel(img.data(), W, PixelBox{}, 0.0).count, 0);
 }
