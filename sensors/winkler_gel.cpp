@@ -33,8 +33,9 @@ void lanesPortable(const float* p, int whole, double c, double s[kLanes], double
   for (int i = 0; i < whole; i += kLanes)
     for (int j = 0; j < kLanes; ++j) {
       const double x = static_cast<double>(p[i + j]) - c;
-      s[j] += x > 0 ? x : 0.0;
-      k[j] += x > 0 ? 1.0 : 0.0;
+      const bool in = (p[i + j] > 0.f) & (x > 0);
+      s[j] += in ? x : 0.0;
+      k[j] += in ? 1.0 : 0.0;
     }
 }
 
@@ -45,9 +46,11 @@ __attribute__((target("avx2"))) void lanesAvx2(const float* p, int whole, double
   __m256d k_lo = _mm256_loadu_pd(k), k_hi = _mm256_loadu_pd(k + 4);
   for (int i = 0; i < whole; i += kLanes) {
     const __m256 v = _mm256_loadu_ps(p + i);
-    const __m256d x_lo = _mm256_sub_pd(_mm256_cvtps_pd(_mm256_castps256_ps128(v)), cv);
-    const __m256d x_hi = _mm256_sub_pd(_mm256_cvtps_pd(_mm256_extractf128_ps(v, 1)), cv);
-    const __m256d above_lo = _mm256_cmp_pd(x_lo, zero, _CMP_GT_OQ), above_hi = _mm256_cmp_pd(x_hi, zero, _CMP_GT_OQ);
+    const __m256d p_lo = _mm256_cvtps_pd(_mm256_castps256_ps128(v)), p_hi = _mm256_cvtps_pd(_mm256_extractf128_ps(v, 1));
+    const __m256d x_lo = _mm256_sub_pd(p_lo, cv), x_hi = _mm256_sub_pd(p_hi, cv);
+    // Within reach (p > 0) and above the level (x > 0).
+    const __m256d above_lo = _mm256_and_pd(_mm256_cmp_pd(p_lo, zero, _CMP_GT_OQ), _mm256_cmp_pd(x_lo, zero, _CMP_GT_OQ));
+    const __m256d above_hi = _mm256_and_pd(_mm256_cmp_pd(p_hi, zero, _CMP_GT_OQ), _mm256_cmp_pd(x_hi, zero, _CMP_GT_OQ));
     s_lo = _mm256_add_pd(s_lo, _mm256_and_pd(x_lo, above_lo));  // x or +0, as the portable select
     s_hi = _mm256_add_pd(s_hi, _mm256_and_pd(x_hi, above_hi));
     k_lo = _mm256_add_pd(k_lo, _mm256_and_pd(one, above_lo));
@@ -93,8 +96,9 @@ LevelSums sumsAboveLevel(const float* image, int W, const PixelBox& box, double 
       lanesPortable(p, whole, c, s, k);
     for (int i = whole; i < n; ++i) {  // the row's last values go to the first lanes
       const double x = static_cast<double>(p[i]) - c;
-      s[i - whole] += x > 0 ? x : 0.0;
-      k[i - whole] += x > 0 ? 1.0 : 0.0;
+      const bool in = (p[i] > 0.f) & (x > 0);
+      s[i - whole] += in ? x : 0.0;
+      k[i - whole] += in ? 1.0 : 0.0;
     }
   }
   return reduceLanes(s, k);

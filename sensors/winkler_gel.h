@@ -23,8 +23,9 @@ namespace twin {
 double carryLoadOnWinklerGel(std::vector<float>& lifted_mm, int W, PixelBox& box, double reach_mm, double cap_mm,
                              double load_N, double k_N_per_mm3, double pixel_area_mm2);
 
-/// Newton's sums of the solve: over the pixels p of `box` (image width W) with p > c, the sum of
-/// p - c (in double) and their count. The same bits with and without AVX2 (allow_avx2 = false
+/// Newton's sums of the solve: over the pixels p of `box` (image width W) within reach (p > 0) and
+/// above the level (p > c; c < 0 when the load is beyond reach), the sum of p - c (in double) and
+/// their count. The same bits with and without AVX2 (allow_avx2 = false
 /// forces the portable path, for the test that says so).
 struct LevelSums {
   double sum = 0;

@@ -166,7 +166,7 @@ TEST(WinklerGel, NewtonSumsAreTheSameBitsWithAndWithoutAvx2AndMatchAPlainSum) {
   box.u1 = 32;  // 31 columns: 3 lanes of 8 and a tail of 7
   box.v0 = 1;
   box.v1 = 7;
-  for (double c : {0.0, 0.1, 0.37, 0.8}) {
+  for (double c : {-0.2, 0.0, 0.1, 0.37, 0.8}) {  // c < 0: a load beyond reach
     const LevelSums fast = sumsAboveLevel(img.data(), W, box, c);
     const LevelSums portable = sumsAboveLevel(img.data(), W, box, c, false);
     EXPECT_EQ(fast.count, portable.count);
@@ -176,7 +176,7 @@ TEST(WinklerGel, NewtonSumsAreTheSameBitsWithAndWithoutAvx2AndMatchAPlainSum) {
     for (int v = box.v0; v <= box.v1; ++v)
       for (int u = box.u0; u <= box.u1; ++u) {
         const double p = img[v * W + u];
-        if (p > c) sum += p - c, ++count;
+        if (p > 0 && p > c) sum += p - c, ++count;  // pixels out of reach (p <= 0) never count
       }
     EXPECT_EQ(fast.count, count);
     EXPECT_NEAR(fast.sum, sum, 1e-12 * (1 + sum));
