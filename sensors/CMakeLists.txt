@@ -11,10 +11,8 @@ add_library(twin_sensors ${TWIN_SENSORS_SOURCES})
 # square root only without errno (nothing here reads errno), and for selects on float comparisons
 # only without trapping math (no value changes: floating-point exceptions are not trapped here).
 # No fused multiply-adds, which would change values between CPUs (vector_clones.h). The rest of
-# the project stays at the build type's level. The rasteriser keeps trapping math: without it the
-# indentation stage took 0.07 ms longer (three interleaved pairs of `twin bench --tactile`).
-set_source_files_properties(tactile_heightmap.cpp PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3;-fno-math-errno>")
-set_source_files_properties(image_noise.cpp tactile_block_mask.cpp tactile_features.cpp
+# the project stays at the build type's level.
+set_source_files_properties(image_noise.cpp tactile_block_mask.cpp tactile_features.cpp tactile_heightmap.cpp
   tactile_render.cpp gelsight_model.cpp d435i_rows.cpp winkler_gel.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off>")
 target_include_directories(twin_sensors PUBLIC ${CMAKE_SOURCE_DIR})

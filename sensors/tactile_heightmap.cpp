@@ -15,6 +15,79 @@ void addTap(float* __restrict dst, const float* __restrict src, float k, int n) 
   for (int t = 0; t < n; ++t) dst[t] += k * src[t];
 }
 
+
+// One triangle in pixel coordinates, with what its pixels need.
+struct PixelTriangle {
+  float ax, ay, bx, by, cx, cy;  // vertices (px)
+  float inv;                     // 1 / twice the signed area
+  float pa, pb, pc;              // penetration at the vertices (lift - z, mm)
+  float sax, say, sbx, sby, scx, scy;  // shear at the vertices (mm), when there is shear
+};
+
+// Barycentric weights of pixel (px, py); a small tolerance keeps shared edges free of cracks.
+constexpr float kEdgeTol = -1e-6f;
+inline float weightA(const PixelTriangle& t, float px, float py) {
+  return ((t.bx - px) * (t.cy - py) - (t.by - py) * (t.cx - px)) * t.inv;
+}
+inline float weightB(const PixelTriangle& t, float px, float py) {
+  return ((t.cx - px) * (t.ay - py) - (t.cy - py) * (t.ax - px)) * t.inv;
+}
+
+constexpr int kClipMinWidthPx = 12;
+
+// Narrows [lo, hi] to the columns where a weight that is linear in u (w0 at u0, w1 at u1) may be
+// at or above the tolerance, widened by 2 pixels: the row loop still tests every pixel exactly, so
+// this only has to be conservative (the weights' rounding is ~1e-6, far below 2 pixels' change).
+void clipToEdge(float w0, float w1, int u0, int u1, int& lo, int& hi) {
+  if (u1 == u0) return;
+  const float slope = (w1 - w0) / static_cast<float>(u1 - u0);
+  if (std::abs(slope) < 1e-4f) {  // about constant along the row
+    if (std::max(w0, w1) < kEdgeTol - 0.01f) hi = lo - 1;
+    return;
+  }
+  const float u_cross = static_cast<float>(u0) + (kEdgeTol - w0) / slope;
+  if (slope > 0)
+    lo = std::max(lo, static_cast<int>(std::floor(u_cross)) - 2);
+  else
+    hi = std::min(hi, static_cast<int>(std::ceil(u_cross)) + 2);
+}
+
+// Pixels u0..u1 of row py: where inside the triangle, touching (penetration > 0) and deeper than
+// what is there, the capped penetration (and the shear) is written. Every pixel takes the same path
+// and each value is computed as for a pixel alone, so the result is the per-pixel loop's.
+// Inlined into its callers, so that it is compiled for each of their clones.
+template <bool kShear>
+__attribute__((always_inline)) inline void rasterRow(const PixelTriangle& tri, float py, float cap, int u0, int u1,
+                                                     float* __restrict depth, float* __restrict shear_x,
+                                                     float* __restrict shear_y) {
+  const PixelTriangle t = tri;  // a local copy: the compiler need not reload it after each store
+  for (int u = u0; u <= u1; ++u) {
+    const float px = static_cast<float>(u);
+    const float wa = weightA(t, px, py), wb = weightB(t, px, py), wc = 1.f - wa - wb;
+    const bool inside = !(wa < kEdgeTol) & !(wb < kEdgeTol) & !(wc < kEdgeTol);
+    const float pen = wa * t.pa + wb * t.pb + wc * t.pc;
+    const float capped = cap < pen ? cap : pen;
+    const float there = depth[u];
+    const bool write = inside & !(pen <= 0.f) & !(capped <= there);
+    depth[u] = write ? capped : there;
+    if (kShear) {  // loaded before the selects, which the vectoriser needs
+      const float sx = shear_x[u], sy = shear_y[u];
+      shear_x[u] = write ? wa * t.sax + wb * t.sbx + wc * t.scx : sx;
+      shear_y[u] = write ? wa * t.say + wb * t.sby + wc * t.scy : sy;
+    }
+  }
+}
+
+TWIN_VECTOR_CLONES
+void rasterRowShear(const PixelTriangle& t, float py, float cap, int u0, int u1, float* depth, float* shear_x,
+                    float* shear_y) {
+  rasterRow<true>(t, py, cap, u0, u1, depth, shear_x, shear_y);
+}
+TWIN_VECTOR_CLONES
+void rasterRowNoShear(const PixelTriangle& t, float py, float cap, int u0, int u1, float* depth) {
+  rasterRow<false>(t, py, cap, u0, u1, depth, nullptr, nullptr);
+}
+
 }  // namespace
 
 PixelBox PixelBox::grown(int r, int width_px, int height_px) const {
@@ -65,36 +138,41 @@ void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& in
     const int v0 = std::max(0, static_cast<int>(std::ceil(std::min({ay, by, cy}))));
     const int v1 = std::min(H - 1, static_cast<int>(std::floor(std::max({ay, by, cy}))));
     if (u0 > u1 || v0 > v1) continue;
-    const float inv = 1.f / area;
-    const float pa = lift - A.z(), pb = lift - B.z(), pc = lift - C.z();
+    PixelTriangle tri{ax, ay, bx, by, cx, cy, 1.f / area, lift - A.z(), lift - B.z(), lift - C.z(), 0, 0, 0, 0, 0, 0};
+    if (with_shear) {
+      const Eigen::Vector2f &sa = in.shear_G_mm[t[0]], &sb = in.shear_G_mm[t[1]], &sc = in.shear_G_mm[t[2]];
+      tri.sax = sa.x(), tri.say = sa.y(), tri.sbx = sb.x(), tri.sby = sb.y(), tri.scx = sc.x(), tri.scy = sc.y();
+    }
+    const float fu0 = static_cast<float>(u0), fu1 = static_cast<float>(u1);
     for (int v = v0; v <= v1; ++v) {
       const float py = static_cast<float>(v);
-      int first = u1 + 1, last = u0 - 1;  // the row's written columns, added to the box once
-      for (int u = u0; u <= u1; ++u) {
-        const float px = static_cast<float>(u);
-        // Barycentric weights; a small tolerance keeps shared edges free of cracks.
-        const float wa = ((bx - px) * (cy - py) - (by - py) * (cx - px)) * inv;
-        const float wb = ((cx - px) * (ay - py) - (cy - py) * (ax - px)) * inv;
-        const float wc = 1.f - wa - wb;
-        if (wa < -1e-6f || wb < -1e-6f || wc < -1e-6f) continue;
-        float pen = wa * pa + wb * pb + wc * pc;
-        if (pen <= 0.f) continue;
-        pen = std::min(pen, cap);
-        const int i = v * W + u;
-        if (pen <= depth_mm[i]) continue;
-        depth_mm[i] = pen;
-        first = std::min(first, u);
-        last = u;
-        if (with_shear) {
-          const Eigen::Vector2f s = wa * in.shear_G_mm[t[0]] + wb * in.shear_G_mm[t[1]] + wc * in.shear_G_mm[t[2]];
-          shear_x_mm[i] = s.x();
-          shear_y_mm[i] = s.y();
-        }
+      // The row's span inside the triangle, conservatively: each edge's weight is linear in u.
+      // Narrow triangles (most of a fine mesh) are walked over their whole box row: clipping
+      // would cost more than it saves.
+      int lo = u0, hi = u1;
+      if (u1 - u0 >= kClipMinWidthPx) {
+        const float wa0 = weightA(tri, fu0, py), wa1 = weightA(tri, fu1, py);
+        const float wb0 = weightB(tri, fu0, py), wb1 = weightB(tri, fu1, py);
+        clipToEdge(wa0, wa1, u0, u1, lo, hi);
+        clipToEdge(wb0, wb1, u0, u1, lo, hi);
+        clipToEdge(1.f - wa0 - wb0, 1.f - wa1 - wb1, u0, u1, lo, hi);
+        lo = std::max(lo, u0);
+        hi = std::min(hi, u1);
+        if (lo > hi) continue;
       }
-      if (first <= last) {
-        box.add(first, v);
-        box.add(last, v);
-      }
+      float* row = depth_mm.data() + v * W;
+      if (with_shear)
+        rasterRowShear(tri, py, cap, lo, hi, row, shear_x_mm.data() + v * W, shear_y_mm.data() + v * W);
+      else
+        rasterRowNoShear(tri, py, cap, lo, hi, row);
+      // The box grows by the span's first and last pressed pixels. Pressed but not written by this
+      // triangle means written by an earlier one, already in the box: the box is the same.
+      int first = lo, last = hi;
+      while (first <= hi && !(row[first] > 0.f)) ++first;
+      if (first > hi) continue;
+      while (!(row[last] > 0.f)) --last;
+      box.add(first, v);
+      box.add(last, v);
     }
   }
 }
