@@ -14,6 +14,12 @@ TWIN_VECTOR_CLONES
 void addTap(float* __restrict dst, const float* __restrict src, float k, int n) {
   for (int t = 0; t < n; ++t) dst[t] += k * src[t];
 }
+// dst[t] = k src[t]: the first tap, the same value as added to a zeroed row (0 + x = x; the taps
+// are products of non-negative values, never -0), without zeroing it first.
+TWIN_VECTOR_CLONES
+void firstTap(float* __restrict dst, const float* __restrict src, float k, int n) {
+  for (int t = 0; t < n; ++t) dst[t] = k * src[t];
+}
 
 
 // One triangle in pixel coordinates, with what its pixels need.
@@ -200,14 +206,14 @@ PixelBox gaussianBlur(std::vector<float>& img, int W, int H, double sigma_px, co
     const float* row = img.data() + v * W;
     for (int t = 0; t < n_out + 2 * rr; ++t) pad[t] = row[std::clamp(out.u0 - rr + t, 0, W - 1)];
     float* dst = scratch.data() + v * W + out.u0;
-    for (int t = 0; t < n_out; ++t) dst[t] = 0.f;
-    for (int j = 0; j <= 2 * rr; ++j) addTap(dst, pad + j, k[j], n_out);
+    firstTap(dst, pad, k[0], n_out);
+    for (int j = 1; j <= 2 * rr; ++j) addTap(dst, pad + j, k[j], n_out);
   }
   // Vertical pass, row by row: each tap adds a whole scratch row segment (rows clamped to src).
   for (int v = out.v0; v <= out.v1; ++v) {
     float* dst = img.data() + v * W + out.u0;
-    for (int t = 0; t < n_out; ++t) dst[t] = 0.f;
-    for (int j = -rr; j <= rr; ++j)
+    firstTap(dst, scratch.data() + std::clamp(v - rr, src.v0, src.v1) * W + out.u0, k[0], n_out);
+    for (int j = -rr + 1; j <= rr; ++j)
       addTap(dst, scratch.data() + std::clamp(v + j, src.v0, src.v1) * W + out.u0, k[j + rr], n_out);
   }
   return out;
