@@ -150,6 +150,21 @@ void D435iModel::apply(const RenderOutput& render, Rng& rng, std::vector<std::ui
   applyRgb(render, seed_rgb, rgb);
 }
 
+d435i_rows::DepthPixelParams D435iModel::depthPixelParams() const {
+  const auto& d = settings_.depth;
+  d435i_rows::DepthPixelParams p;
+  p.z_min = static_cast<float>(z_min_m_);
+  p.z_max = static_cast<float>(d.max_range_m);
+  p.noise_k = static_cast<float>(noise_k_);
+  p.edge_rel = static_cast<float>(d.edge_discontinuity);
+  p.ret_hi = static_cast<float>(d.dark_return_hi);
+  p.inv_ret_span = 1.0f / static_cast<float>(d.dark_return_hi - d.dark_return_lo);
+  p.spec_thr = static_cast<int>(std::ceil(d.specular_threshold * 255.0 - 1e-9));
+  p.cos_mirror = static_cast<float>(std::cos(d.specular_mirror_deg * kPi / 180.0));
+  p.cos_grazing = static_cast<float>(std::cos(d.specular_grazing_deg * kPi / 180.0));
+  return p;
+}
+
 void D435iModel::applyDepth(const RenderOutput& render, std::uint64_t seed, std::vector<std::uint16_t>& depth_mm) const {
   const int W = render.width_px, H = render.height_px;
   const std::size_t n = static_cast<std::size_t>(W) * static_cast<std::size_t>(H);
@@ -162,17 +177,8 @@ void D435iModel::applyDepth(const RenderOutput& render, std::uint64_t seed, std:
       depth_mm[i] = Z[i] > 0 ? static_cast<std::uint16_t>(std::clamp(std::lround(Z[i] * 1000.0), 1L, 65535L)) : 0;
     return;
   }
-  d435i_rows::DepthPixelParams p;
+  const d435i_rows::DepthPixelParams p = depthPixelParams();
   const float* gauss = depthNoiseQuantiles().data();
-  p.z_min = static_cast<float>(z_min_m_);
-  p.z_max = static_cast<float>(d.max_range_m);
-  p.noise_k = static_cast<float>(noise_k_);
-  p.edge_rel = static_cast<float>(d.edge_discontinuity);
-  p.ret_hi = static_cast<float>(d.dark_return_hi);
-  p.inv_ret_span = 1.0f / static_cast<float>(d.dark_return_hi - d.dark_return_lo);
-  p.spec_thr = static_cast<int>(std::ceil(d.specular_threshold * 255.0 - 1e-9));
-  p.cos_mirror = static_cast<float>(std::cos(d.specular_mirror_deg * kPi / 180.0));
-  p.cos_grazing = static_cast<float>(std::cos(d.specular_grazing_deg * kPi / 180.0));
   const float fB = static_cast<float>(f_px_ * d.baseline_m);
   const int band = std::max(0, d.edge_band_px);
   std::vector<std::uint8_t> occluded(static_cast<std::size_t>(W));

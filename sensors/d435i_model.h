@@ -28,6 +28,7 @@
 
 #include "core/messages.h"
 #include "core/rng.h"
+#include "sensors/d435i_rows.h"
 #include "sensors/mesh_renderer.h"
 
 namespace twin::sensors {
@@ -102,6 +103,8 @@ class D435iModel {
              std::vector<std::uint16_t>& depth_mm) const;
   void applyDepth(const RenderOutput& render, std::uint64_t seed, std::vector<std::uint16_t>& depth_mm) const;
   void applyRgb(const RenderOutput& render, std::uint64_t seed, std::vector<std::uint8_t>& rgb) const;
+  /// What every depth pixel is decided with (d435i_rows.h), from the settings.
+  d435i_rows::DepthPixelParams depthPixelParams() const;
 
  private:
   CameraSettings settings_;

@@ -15,8 +15,6 @@ using namespace twin::sensors;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // A render with everything the depth model reacts to: two nearer boxes (occlusion bands, edges),
 // no-hit holes, a slope, near and far out-of-range pixels, dark and specular materials, and
 // random incidence angles.
@@ -54,16 +52,9 @@ RenderOutput busyRender(int W, int H, std::uint64_t seed) {
 std::vector<std::uint16_t> depthByDefinition(const RenderOutput& r, const CameraSettings& s, std::uint64_t seed) {
   const auto& d = s.depth;
   const int W = r.width_px, H = r.height_px;
-  d435i_rows::DepthPixelParams p;
-  p.z_min = static_cast<float>(minRange_m(s));
-  p.z_max = static_cast<float>(d.max_range_m);
-  p.noise_k = static_cast<float>(d.subpixel / (stereoFocalPx(s) * d.baseline_m));
-  p.edge_rel = static_cast<float>(d.edge_discontinuity);
-  p.ret_hi = static_cast<float>(d.dark_return_hi);
-  p.inv_ret_span = 1.0f / static_cast<float>(d.dark_return_hi - d.dark_return_lo);
-  p.spec_thr = static_cast<int>(std::ceil(d.specular_threshold * 255.0 - 1e-9));
-  p.cos_mirror = static_cast<float>(std::cos(d.specular_mirror_deg * kPi / 180.0));
-  p.cos_grazing = static_cast<float>(std::cos(d.specular_grazing_deg * kPi / 180.0));
+  // The per-pixel decision (depthValue) with the model's own parameters: what is checked here is
+  // the rows' scan, edge test and draws, not the parameters.
+  const d435i_rows::DepthPixelParams p = D435iModel(s).depthPixelParams();
   const float fB = static_cast<float>(stereoFocalPx(s) * d.baseline_m);
   std::vector<std::uint16_t> out(static_cast<std::size_t>(W) * H, 0);
   const auto z = [&](int u, int y) { return r.depth_m[static_cast<std::size_t>(y) * W + u]; };
