@@ -7,49 +7,15 @@
 
 #include "core/error.h"
 #include "sensors/tactile_block_mask.h"
+#include "sensors/tactile_feature_rows.h"
 #include "sensors/vector_clones.h"
 
 namespace twin {
 
 namespace {
 
-// The per-value part of the feature pass over one row of interleaved RGB: gain-corrected values and
-// the absolute difference from the gain-scaled background (in the camera's DN, so the contact
-// threshold stays a fixed multiple of the camera noise when the LEDs dim). Separate, with
-// restrict-qualified pointers, so the compiler vectorises it.
-TWIN_VECTOR_CLONES
-void rowValues(const std::uint8_t* __restrict p, const float* __restrict ig, const float* __restrict gain_bg,
-               float* __restrict q, float* __restrict diff, int n) {
-  for (int j = 0; j < n; ++j) {
-    const float x = p[j];
-    q[j] = x * ig[j];
-    diff[j] = std::abs(x - gain_bg[j]);
-  }
-}
-
-// Per pixel of the row: the luma ratio (markers and dead pixels are dark) and the summed difference.
-TWIN_VECTOR_CLONES
-void rowPixels(const float* __restrict q, const float* __restrict diff, const float* __restrict inv_luma,
-               float* __restrict luma_ratio, float* __restrict pixel_diff, int width) {
-  for (int u = 0; u < width; ++u) {
-    luma_ratio[u] = (q[3 * u] + q[3 * u + 1] + q[3 * u + 2]) * inv_luma[u];
-    pixel_diff[u] = diff[3 * u] + diff[3 * u + 1] + diff[3 * u + 2];
-  }
-}
-
-// Adds one row's pixels to their 2 x 2 blocks (kBlock pixels wide): difference, and whether any
-// pixel is dark.
-constexpr int kBlock = 2;
-TWIN_VECTOR_CLONES
-void rowBlocks(const float* __restrict pixel_diff, const float* __restrict luma_ratio, float dark,
-               float* __restrict diff, std::uint8_t* __restrict is_dark, int blocks) {
-  for (int bx = 0; bx < blocks; ++bx) {
-    const int u = kBlock * bx;
-    diff[bx] += pixel_diff[u] + pixel_diff[u + 1];
-    is_dark[bx] |= (luma_ratio[u] < dark) | (luma_ratio[u + 1] < dark);
-  }
-}
-
+constexpr int kBlock = 2;  // the contact mask's blocks are kBlock x kBlock pixels
+static_assert(kBlock == 2, "featureRow sums blocks of two pixels per row");
 
 // The photometric inversion's constants (tactile_features.h, "depth"): the inverse light matrix,
 // row-major, and the quadratic's terms.
@@ -117,8 +83,11 @@ TactileFeatureExtractor::TactileFeatureExtractor(const TactileGrid& grid, const 
 }
 
 void TactileFeatureExtractor::setGainScaledBackground() {
-  gain_bg_.resize(bg_.size());
-  for (std::size_t j = 0; j < bg_.size(); ++j) gain_bg_[j] = static_cast<float>(gain_[j % 3]) * bg_[j];
+  const std::size_t N = bg_.size() / 3;
+  for (int c = 0; c < 3; ++c) {
+    gain_bg_[c].resize(N);
+    for (std::size_t i = 0; i < N; ++i) gain_bg_[c][i] = static_cast<float>(gain_[c]) * bg_[3 * i + c];
+  }
 }
 
 Eigen::Vector3d TactileFeatureExtractor::estimateGain(const std::vector<std::uint8_t>& rgb) {
@@ -218,18 +187,13 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
   // neighbours, carry no photometric data (markValidBlocks). The ratios to the background that the
   // depth inversion needs are summed later, for contact blocks only.
   dark_.assign(nb, 0);
-  // Per value, per pixel, then per block. The luma ratio is kept for the marker tracker.
-  const int Wb = bw * B, n3 = 3 * Wb;
-  row_.resize(static_cast<std::size_t>(n3) * 3 + Wb);
-  float *ig_row = row_.data(), *qv = ig_row + n3, *dv = qv + n3, *dpix = dv + n3;
-  for (int j = 0; j < n3; ++j) ig_row[j] = ig[j % 3];
+  // Per pixel, then per block (tactile_feature_rows.h). The luma ratio is kept for the marker tracker.
+  const int Wb = bw * B;
   luma_ratio_.resize(grid_.pixels());
   for (int v = 0; v < bh * B; ++v) {
-    const std::uint8_t* p = &rgb[3 * v * W];
-    float* lr = &luma_ratio_[v * W];
-    rowValues(p, ig_row, &gain_bg_[3 * v * W], qv, dv, n3);
-    rowPixels(qv, dv, &inv_luma_[v * W], lr, dpix, Wb);
-    rowBlocks(dpix, lr, dark, &diff_[(v / B) * bw], &dark_[(v / B) * bw], bw);
+    const std::size_t row = static_cast<std::size_t>(v) * W;
+    const FeatureRowInput in{&rgb[3 * row], {&gain_bg_[0][row], &gain_bg_[1][row], &gain_bg_[2][row]}, &inv_luma_[row]};
+    featureRow(in, ig, dark, bw, &luma_ratio_[row], &diff_[(v / B) * bw], &dark_[(v / B) * bw]);
   }
   // Columns and rows outside the whole blocks are not in the pass; the tracker may still read them.
   if (Wb < W || bh * B < H) computeLumaRatio(rgb, gain);

@@ -80,7 +80,7 @@ class TactileFeatureExtractor {
 
  private:
   Eigen::Vector3d estimateGain(const std::vector<std::uint8_t>& rgb);
-  /// gain_bg_ = gain_ x background, per value: what the frame is compared with.
+  /// gain_bg_ = gain_ x background, one plane per channel: what the frame is compared with.
   void setGainScaledBackground();
   /// Block (bx, by)'s per-channel sums of value / (gain x background): the depth inversion's input.
   Eigen::Vector3f blockRatioSums(const std::vector<std::uint8_t>& rgb, const float ig[3], int bx, int by) const;
@@ -91,14 +91,14 @@ class TactileFeatureExtractor {
 
   TactileGrid grid_;
   TactileOptics optics_;
-  std::vector<float> bg_, inv_bg_, inv_luma_, gain_bg_;
+  std::vector<float> bg_, inv_bg_, inv_luma_, gain_bg_[3];
   TactilePipelineParams params_;
   Eigen::Matrix3d Linv_;
   std::vector<Eigen::Vector2d> rest_px_;
   std::vector<double> rest_weight_;
   Eigen::Vector3d gain_ = Eigen::Vector3d::Ones();  // of the reference frame
   // Scratch, sized once.
-  std::vector<float> samples_, diff_, row_, luma_ratio_;
+  std::vector<float> samples_, diff_, luma_ratio_;
   std::vector<int> holes_, lit_blocks_;  // lit: contact blocks with photometric data
   std::vector<float> ratio_sums_[3], lit_depth_mm_;
   std::vector<std::uint8_t> valid_, dark_, filled_;

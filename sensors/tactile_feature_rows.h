@@ -1,0 +1,28 @@
+#pragma once
+// The per-pixel part of the tactile feature pass (tactile_features.h), one image row at a time:
+// every pad frame runs it over all 76,800 pixels, in contact or not. An AVX2 path takes 8 pixels
+// (4 blocks) per step from the interleaved RGB bytes; the portable path is the definition, and
+// both give the same bits (the same single operations in the same order, no fused multiply-add;
+// tests/sensors/test_tactile_feature_rows.cpp).
+#include <cstdint>
+
+namespace twin {
+
+/// One row's inputs: its interleaved RGB bytes, the gain-scaled background as one plane per
+/// channel, and 1 / the background's luma.
+struct FeatureRowInput {
+  const std::uint8_t* rgb = nullptr;
+  const float* gain_bg[3] = {nullptr, nullptr, nullptr};
+  const float* inv_luma = nullptr;
+};
+
+/// For the 2 * blocks pixels u of one row, with q_c = value_c * ig[c]:
+/// - luma_ratio[u] = ((q_r + q_g) + q_b) * inv_luma[u] (markers and dead pixels are dark);
+/// - per 2-pixel block b: block_diff[b] += d(2b) + d(2b + 1), d = (|v_r - g_r| + |v_g - g_g|) +
+///   |v_b - g_b| (DN, against the gain-scaled background), and block_dark[b] |= 1 where one of its
+///   pixels' luma ratio is below `dark`.
+/// allow_avx2 = false forces the portable path.
+void featureRow(const FeatureRowInput& in, const float ig[3], float dark, int blocks, float* luma_ratio,
+                float* block_diff, std::uint8_t* block_dark, bool allow_avx2 = true);
+
+}  // namespace twin
