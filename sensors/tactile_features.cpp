@@ -222,6 +222,7 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
   int count = 0;
   double sx = 0, sy = 0;
   lit_blocks_.clear();
+  holes_.clear();
   for (auto& row : ratio_sums_) row.clear();
   for (int by = 0; by < bh; ++by)
     for (int bx = 0; bx < bw; ++bx) {
@@ -231,7 +232,10 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
       const double xc = grid_.xMm(bx * B + 0.5 * (B - 1)), yc = grid_.yMm(by * B + 0.5 * (B - 1));
       sx += xc;
       sy += yc;
-      if (valid_[k] == 0) continue;  // a marker-covered block: no photometric data, depth 0
+      if (valid_[k] == 0) {  // a marker-covered block: no photometric data, filled in below
+        holes_.push_back(k);
+        continue;
+      }
       lit_blocks_.push_back(k);
       const Eigen::Vector3f sums = blockRatioSums(rgb, ig, bx, by);
       for (int c = 0; c < 3; ++c) ratio_sums_[c].push_back(sums[c]);
@@ -242,13 +246,12 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
   for (int i = 0; i < n_lit; ++i) diag.depth_blocks_mm[lit_blocks_[i]] = lit_depth_mm_[i];
   // Marker-covered contact blocks have no photometric depth: fill them from their neighbours
   // (inpainting, inward from the hole's rim), so markers do not dent the integral.
-  holes_.clear();
-  for (int k = 0; k < nb; ++k)
-    if (mask[k] && valid_[k] == 0) holes_.push_back(k);
-  filled_.assign(nb, 0);
-  for (int k = 0; k < nb; ++k) filled_[k] = mask[k] && valid_[k] > 0;
+  filled_.resize(nb);
+  if (!holes_.empty())
+    for (int k = 0; k < nb; ++k) filled_[k] = static_cast<std::uint8_t>((mask[k] != 0) & (valid_[k] > 0));
   for (int pass = 0; pass < 16 && !holes_.empty(); ++pass) {
     std::size_t kept = 0;
+    just_filled_.clear();
     for (std::size_t h = 0; h < holes_.size(); ++h) {
       const int k = holes_[h], bx = k % bw, by = k / bw;
       float sum = 0;
@@ -258,37 +261,48 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
         if (q >= 0 && filled_[q] == 1) sum += diag.depth_blocks_mm[q], ++n;
       if (n > 0) {
         diag.depth_blocks_mm[k] = sum / n;
-        filled_[k] = 2;  // filled in this pass: usable from the next one
+        just_filled_.push_back(k);  // usable from the next pass
       } else {
         holes_[kept++] = k;
       }
     }
     holes_.resize(kept);
-    for (std::uint8_t& f : filled_) f = f ? 1 : 0;
+    for (int k : just_filled_) filled_[k] = 1;
   }
   const double area = count * block_area_mm2;
   msg.contact_area_mm2 = area;
   msg.in_contact = count > 0 && area >= params_.min_contact_area_mm2;
   msg.contact_centroid_mm = count > 0 ? Eigen::Vector2d(sx / count, sy / count) : Eigen::Vector2d::Zero();
 
-  // Integral and a noise-robust maximum (3 x 3 block mean, i.e. over 0.38 x 0.38 mm).
+  // Integral and a noise-robust maximum (3 x 3 block mean, i.e. over 0.38 x 0.38 mm, of the
+  // blocks with photometric depth). The neighbours come from a copy with a one-block border where
+  // a block without photometric depth (or outside the image) holds 0 and counts 0: adding 0 leaves
+  // the sum's bits as skipping it would, so the loop needs no bounds or validity tests.
+  const int pw = bw + 2;
+  lit_depth_padded_.assign(static_cast<std::size_t>(pw) * (bh + 2), 0.f);
+  lit_padded_.assign(static_cast<std::size_t>(pw) * (bh + 2), 0);
+  for (int by = 0; by < bh && count > 0; ++by)  // without contact blocks there is nothing to average
+    for (int bx = 0; bx < bw; ++bx) {
+      const int k = by * bw + bx, kp = (by + 1) * pw + bx + 1;
+      const bool lit = (mask[k] != 0) & (valid_[k] > 0);
+      lit_depth_padded_[kp] = lit ? diag.depth_blocks_mm[k] : 0.f;
+      lit_padded_[kp] = static_cast<std::uint8_t>(lit);
+    }
   double integral = 0, dmax = 0;
-  for (int by = 0; by < bh; ++by)
+  for (int by = 0; by < bh && count > 0; ++by)
     for (int bx = 0; bx < bw; ++bx) {
       const int k = by * bw + bx;
       if (!mask[k]) continue;
       integral += diag.depth_blocks_mm[k];
       double sum = 0;
       int n = 0;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int x = bx + dx, y = by + dy;
-          if (x < 0 || y < 0 || x >= bw || y >= bh) continue;
-          const int kk = y * bw + x;
-          if (!mask[kk] || valid_[kk] == 0) continue;
-          sum += diag.depth_blocks_mm[kk];
-          ++n;
+      for (int dy = 0; dy <= 2; ++dy) {
+        const int row = (by + dy) * pw + bx;
+        for (int dx = 0; dx <= 2; ++dx) {
+          sum += lit_depth_padded_[row + dx];
+          n += lit_padded_[row + dx];
         }
+      }
       if (n >= 5) dmax = std::max(dmax, sum / n);
     }
   diag.indentation_integral_mm3 = integral * block_area_mm2;

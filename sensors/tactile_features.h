@@ -99,8 +99,9 @@ class TactileFeatureExtractor {
   Eigen::Vector3d gain_ = Eigen::Vector3d::Ones();  // of the reference frame
   // Scratch, sized once.
   std::vector<float> samples_, diff_, luma_ratio_;
-  std::vector<int> holes_, lit_blocks_;  // lit: contact blocks with photometric data
-  std::vector<float> ratio_sums_[3], lit_depth_mm_;
+  std::vector<int> holes_, just_filled_, lit_blocks_;  // lit: contact blocks with photometric data
+  std::vector<float> ratio_sums_[3], lit_depth_mm_, lit_depth_padded_;
+  std::vector<std::uint8_t> lit_padded_;
   std::vector<std::uint8_t> valid_, dark_, filled_;
   BlockMaskScratch mask_scratch_;
 };
