@@ -8,7 +8,8 @@
 namespace twin::sensors::d435i_rows {
 
 // The hash's two 64-bit multiplies per pixel are one instruction each with AVX-512 (vpmullq) and
-// three with AVX2: the clone for x86-64-v4 halves this function's time.
+// three with AVX2: with the x86-64-v4 clone the synthetic frame's depth model took 1.45 ms
+// instead of 1.85 ms with AVX2 alone.
 TWIN_INTEGER_CLONES
 void depthDrawsRow(std::uint64_t seed, std::uint64_t first, const float* __restrict gauss, DepthDraws draws, int n) {
   float* __restrict normal = draws.normal;
@@ -28,7 +29,7 @@ void stereoColumns(const float* __restrict z, float fB, float* __restrict xr, in
   const float inf = std::numeric_limits<float>::infinity();
   for (int u = 0; u < n; ++u) {
     const bool hit = z[u] > 0;
-    const float x = static_cast<float>(u) - fB / (hit ? z[u] : 1.0f);  // no division by 0: it would not vectorise
+    const float x = static_cast<float>(u) - fB / (hit ? z[u] : 1.0f);  // divides by 1, not 0, where replaced
     xr[u] = hit ? x : inf;
   }
   for (int u = n; u < padded; ++u) xr[u] = inf;
@@ -60,6 +61,7 @@ void occlusionFlags(const float* __restrict xr, const float* __restrict right_mi
 }  // namespace
 
 void stereoOcclusionRow(const float* z, int n, float fB, StereoScratch& scratch, std::uint8_t* occluded) {
+  if (n <= 0) return;
   const int seg_len = (n + kSegments - 1) / kSegments, padded = seg_len * kSegments;
   scratch.xr.resize(static_cast<std::size_t>(padded));
   scratch.suffix_min.resize(static_cast<std::size_t>(padded));

@@ -19,8 +19,9 @@ struct FeatureRowInput {
 /// For the 2 * blocks pixels u of one row, with q_c = value_c * ig[c]:
 /// - luma_ratio[u] = ((q_r + q_g) + q_b) * inv_luma[u] (markers and dead pixels are dark);
 /// - per 2-pixel block b: block_diff[b] += d(2b) + d(2b + 1), d = (|v_r - g_r| + |v_g - g_g|) +
-///   |v_b - g_b| (DN, against the gain-scaled background), and block_dark[b] |= 1 where one of its
-///   pixels' luma ratio is below `dark`.
+///   |v_b - g_b| against the gain-scaled background, in the camera's DN (so the contact threshold
+///   stays a fixed multiple of the camera noise when the LEDs dim), and block_dark[b] |= 1 where
+///   one of its pixels' luma ratio is below `dark`.
 /// allow_avx2 = false forces the portable path.
 void featureRow(const FeatureRowInput& in, const float ig[3], float dark, int blocks, float* luma_ratio,
                 float* block_diff, std::uint8_t* block_dark, bool allow_avx2 = true);
