@@ -21,7 +21,6 @@ void firstTap(float* __restrict dst, const float* __restrict src, float k, int n
   for (int t = 0; t < n; ++t) dst[t] = k * src[t];
 }
 
-
 // One triangle in pixel coordinates, with what its pixels need.
 struct PixelTriangle {
   float ax, ay, bx, by, cx, cy;  // vertices (px)
@@ -51,7 +50,10 @@ void clipToEdge(float w0, float w1, int u0, int u1, int& lo, int& hi) {
     if (std::max(w0, w1) < kEdgeTol - 0.01f) hi = lo - 1;
     return;
   }
-  const float u_cross = static_cast<float>(u0) + (kEdgeTol - w0) / slope;
+  // Clamped near the row first: a sliver's weights are large, and its crossing may lie far outside
+  // any int.
+  const float u_cross = std::clamp(static_cast<float>(u0) + (kEdgeTol - w0) / slope, static_cast<float>(u0 - 4),
+                                   static_cast<float>(u1 + 4));
   if (slope > 0)
     lo = std::max(lo, static_cast<int>(std::floor(u_cross)) - 2);
   else
