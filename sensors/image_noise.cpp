@@ -4,13 +4,6 @@
 
 #include "sensors/vector_clones.h"
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#include <immintrin.h>
-#define TWIN_NOISE_AVX2 1
-#else
-#define TWIN_NOISE_AVX2 0
-#endif
-
 namespace twin {
 namespace {
 
@@ -53,7 +46,7 @@ void noisyBlocksPortable(const float* clean, std::uint8_t* out, int count, float
     for (int l = 0; l < kLanes; ++l) out[j + l] = noisyValue(clean[j + l], lane[l], scale, offset);
 }
 
-#if TWIN_NOISE_AVX2
+#if TWIN_AVX2_INTRINSICS
 // The same values with the 16 lanes in two 8-lane registers. GCC's vectoriser ran this loop in
 // 4-lane registers with spills (1.25 ns a value); these are the same operations in the same order
 // (the avx2 target has no fused multiply-add), so the bytes are the portable path's.
@@ -92,9 +85,6 @@ __attribute__((target("avx2"))) void noisyBlocksAvx2(const float* clean, std::ui
   _mm256_storeu_si256(reinterpret_cast<__m256i*>(lane), a);
   _mm256_storeu_si256(reinterpret_cast<__m256i*>(lane + 8), b);
 }
-
-// cpu_init first: this initialiser may run before libgcc's own CPU detection.
-const bool kHaveAvx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
 #endif
 
 void quantiseImage(const float* clean, std::uint8_t* out, int count, float sigma, std::uint64_t seed, bool allow_avx2) {
@@ -106,13 +96,13 @@ void quantiseImage(const float* clean, std::uint8_t* out, int count, float sigma
   seedLanes(seed, lane);
   const float scale = sigma * kInvStd, offset = -kMean * scale + 0.5f;
   const int whole = count / kLanes * kLanes;
-#if TWIN_NOISE_AVX2
-  const bool avx2 = allow_avx2 && kHaveAvx2;
+#if TWIN_AVX2_INTRINSICS
+  const bool avx2 = allow_avx2 && cpuHasAvx2();
 #else
   const bool avx2 = (static_cast<void>(allow_avx2), false);
 #endif
   if (avx2) {
-#if TWIN_NOISE_AVX2
+#if TWIN_AVX2_INTRINSICS
     noisyBlocksAvx2(clean, out, whole, scale, offset, lane);
 #endif
   } else {

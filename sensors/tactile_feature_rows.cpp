@@ -2,12 +2,7 @@
 
 #include <cmath>
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#include <immintrin.h>
-#define TWIN_FEATURE_AVX2 1
-#else
-#define TWIN_FEATURE_AVX2 0
-#endif
+#include "sensors/vector_clones.h"
 
 namespace twin {
 namespace {
@@ -35,7 +30,7 @@ void blocksPortable(const FeatureRowInput& in, const float ig[3], float dark, in
   }
 }
 
-#if TWIN_FEATURE_AVX2
+#if TWIN_AVX2_INTRINSICS
 // Bytes c, c + 3, ... of 8 interleaved RGB pixels (24 bytes at p) as 8 floats.
 __attribute__((target("avx2"))) __m256 channel(__m128i lo16, __m128i hi8, __m128i pick_lo, __m128i pick_hi) {
   const __m128i bytes = _mm_or_si128(_mm_shuffle_epi8(lo16, pick_lo), _mm_shuffle_epi8(hi8, pick_hi));
@@ -78,9 +73,6 @@ __attribute__((target("avx2"))) void blocksAvx2(const FeatureRowInput& in, const
     for (int k = 0; k < 4; ++k) block_dark[b + k] |= static_cast<std::uint8_t>(((dark_bits >> (2 * k)) & 3) != 0);
   }
 }
-
-// cpu_init first: this initialiser may run before libgcc's own CPU detection.
-const bool kHaveAvx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
 #endif
 
 }  // namespace
@@ -88,8 +80,8 @@ const bool kHaveAvx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
 void featureRow(const FeatureRowInput& in, const float ig[3], float dark, int blocks, float* luma_ratio,
                 float* block_diff, std::uint8_t* block_dark, bool allow_avx2) {
   int done = 0;
-#if TWIN_FEATURE_AVX2
-  if (allow_avx2 && kHaveAvx2) {
+#if TWIN_AVX2_INTRINSICS
+  if (allow_avx2 && cpuHasAvx2()) {
     done = blocks - blocks % 4;
     blocksAvx2(in, ig, dark, done, luma_ratio, block_diff, block_dark);
   }

@@ -16,3 +16,23 @@
 #define TWIN_VECTOR_CLONES
 #define TWIN_INTEGER_CLONES
 #endif
+
+// Explicit AVX2 intrinsics, where the vectoriser falls short (each such path sits beside a portable
+// one that gives the same bits, and a test says so): TWIN_AVX2_INTRINSICS is 1 where they compile,
+// and twin::cpuHasAvx2() says whether this CPU runs them.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#include <immintrin.h>
+#define TWIN_AVX2_INTRINSICS 1
+namespace twin {
+inline bool cpuHasAvx2() {
+  // cpu_init first: this may run before libgcc's own CPU detection (from a static initialiser).
+  static const bool has = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
+  return has;
+}
+}  // namespace twin
+#else
+#define TWIN_AVX2_INTRINSICS 0
+namespace twin {
+inline bool cpuHasAvx2() { return false; }
+}  // namespace twin
+#endif

@@ -7,13 +7,6 @@
 #include "core/error.h"
 #include "sensors/vector_clones.h"
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#include <immintrin.h>
-#define TWIN_WINKLER_AVX2 1
-#else
-#define TWIN_WINKLER_AVX2 0
-#endif
-
 namespace twin {
 namespace {
 
@@ -39,7 +32,7 @@ void lanesPortable(const float* p, int whole, double c, double s[kLanes], double
     }
 }
 
-#if TWIN_WINKLER_AVX2
+#if TWIN_AVX2_INTRINSICS
 __attribute__((target("avx2"))) void lanesAvx2(const float* p, int whole, double c, double s[kLanes], double k[kLanes]) {
   const __m256d cv = _mm256_set1_pd(c), zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
   __m256d s_lo = _mm256_loadu_pd(s), s_hi = _mm256_loadu_pd(s + 4);
@@ -61,9 +54,6 @@ __attribute__((target("avx2"))) void lanesAvx2(const float* p, int whole, double
   _mm256_storeu_pd(k, k_lo);
   _mm256_storeu_pd(k + 4, k_hi);
 }
-
-// cpu_init first: this initialiser may run before libgcc's own CPU detection.
-const bool kHaveAvx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
 #endif
 
 // The gel depth of one row's values p = reach - g at level c: p - c, capped, where positive.
@@ -80,15 +70,15 @@ void pressRow(float* __restrict x, int n, float c, float cap) {
 LevelSums sumsAboveLevel(const float* image, int W, const PixelBox& box, double c, bool allow_avx2) {
   double s[kLanes] = {}, k[kLanes] = {};
   if (box.empty()) return reduceLanes(s, k);
-#if TWIN_WINKLER_AVX2
-  const bool avx2 = allow_avx2 && kHaveAvx2;
+#if TWIN_AVX2_INTRINSICS
+  const bool avx2 = allow_avx2 && cpuHasAvx2();
 #else
   const bool avx2 = (static_cast<void>(allow_avx2), false);
 #endif
   const int n = box.u1 - box.u0 + 1, whole = n - n % kLanes;
   for (int v = box.v0; v <= box.v1; ++v) {
     const float* p = image + static_cast<std::ptrdiff_t>(v) * W + box.u0;
-#if TWIN_WINKLER_AVX2
+#if TWIN_AVX2_INTRINSICS
     if (avx2)
       lanesAvx2(p, whole, c, s, k);
     else
