@@ -22,9 +22,9 @@ struct ShadingVariant {
   }
 };
 
-/// The vertex shader shared by every variant: positions and normals into the camera's optical
-/// frame C, and clip coordinates.
-const char* cameraVertexShader();
+/// The vertex shader of one variant: positions and normals into the camera's optical frame C,
+/// clip coordinates, and the draw's constants passed on as flat varyings.
+std::string cameraVertexShader(const ShadingVariant& variant);
 
 /// The fragment shader of one variant. Outputs: location 0 sRGB colour, 1 linear depth (m, z in
 /// C), 2 material (albedo luminance, specular, |cos| of incidence, mesh code).

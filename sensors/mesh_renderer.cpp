@@ -75,7 +75,8 @@ MeshRenderer::MeshRenderer(std::shared_ptr<EglContext> context) : context_(std::
 MeshRenderer::Program& MeshRenderer::program(const ShadingVariant& variant) {
   auto it = programs_.find(variant.key());
   if (it != programs_.end()) return *it->second;
-  GLuint vs = compileShader(GL_VERTEX_SHADER, cameraVertexShader());
+  const std::string vs_source = cameraVertexShader(variant);
+  GLuint vs = compileShader(GL_VERTEX_SHADER, vs_source.c_str());
   const std::string fs_source = cameraFragmentShader(variant);
   GLuint fs = compileShader(GL_FRAGMENT_SHADER, fs_source.c_str());
   auto p = std::make_unique<Program>();

@@ -338,8 +338,9 @@ TEST(CameraRgb, HalfTheLightGivesHalfTheLinearSignal) {
 
 // The fragment shader is generated per variant (light count and kinds, matte or specular). Each
 // variant must give the Blinn-Phong radiance of docs/sensors.md: here at the centre of a square
-// facing the camera, computed on the CPU, for a directional light alone and with a point light
-// added, on a matte and on a glossy surface.
+// facing the camera, computed on the CPU, for a directional light alone, with a point light added
+// and with all four lights the renderer takes (the most flat varyings the shaders pass), on a
+// matte and on a glossy surface.
 TEST(CameraRgb, EveryShadingVariantGivesTheDocumentedRadiance) {
   MeshRenderer r(sharedContext());
   RenderCamera cam;
@@ -353,30 +354,42 @@ TEST(CameraRgb, EveryShadingVariantGivesTheDocumentedRadiance) {
   lamp.kind = Light::Kind::Point;
   lamp.vector_W = Eigen::Vector3d(0.3, 0, 0);
   lamp.intensity = 0.1f;
+  Light fill;  // from above and behind the camera, off the axis
+  fill.vector_W = Eigen::Vector3d(0, 0.6, 0.8);
+  fill.intensity = 0.15f;
+  Light lamp2 = lamp;
+  lamp2.vector_W = Eigen::Vector3d(-0.2, 0.1, 0.1);
+  lamp2.intensity = 0.05f;
+  const std::vector<Light> all_lights = {key, lamp, fill, lamp2};
+  ASSERT_EQ(all_lights.size(), static_cast<std::size_t>(MeshRenderer::kMaxLights));
   const double z = 0.6, albedo = 0.5, ambient = 0.15, shininess = 32;
   // Blinn-Phong at the centre point p = (0, 0, z), normal and view direction (0, 0, -1).
-  auto expected = [&](bool with_lamp, double specular) {
-    const Eigen::Vector3d n(0, 0, -1), v(0, 0, -1);
+  auto expected = [&](std::size_t num_lights, double specular) {
+    const Eigen::Vector3d n(0, 0, -1), v(0, 0, -1), p(0, 0, z);
     double radiance = ambient * albedo;
-    auto add = [&](const Eigen::Vector3d& l, double e) {
+    for (std::size_t i = 0; i < num_lights; ++i) {
+      const Light& L = all_lights[i];
+      Eigen::Vector3d l;
+      double e = L.intensity;
+      if (L.kind == Light::Kind::Point) {
+        const Eigen::Vector3d d = L.vector_W - p;
+        l = d.normalized();
+        e /= d.squaredNorm();
+      } else {
+        l = -L.vector_W.normalized();
+      }
       const double ndh = std::max(0.0, n.dot((l + v).normalized()));
       const double broad = std::pow(ndh, shininess / 16);
       const double lobe = std::pow(broad, 16) + imaging.glare * broad;
       radiance += e * std::max(0.0, n.dot(l)) * (albedo * (1 - specular) + specular * lobe);
-    };
-    add(Eigen::Vector3d(0, 0, -1), key.intensity);
-    if (with_lamp) {
-      const Eigen::Vector3d d = lamp.vector_W - Eigen::Vector3d(0, 0, z);
-      add(d.normalized(), lamp.intensity / d.squaredNorm());
     }
     return radiance;
   };
-  for (bool with_lamp : {false, true})
+  for (std::size_t num_lights : {1, 2, 4})
     for (double specular : {0.0, 0.3}) {
       RenderScene scene;
       scene.ambient = Eigen::Vector3f::Constant(static_cast<float>(ambient));
-      scene.lights = {key};
-      if (with_lamp) scene.lights.push_back(lamp);
+      scene.lights.assign(all_lights.begin(), all_lights.begin() + static_cast<long>(num_lights));
       RenderMesh m = square(1, z, 1.0, static_cast<float>(albedo));
       m.specular = static_cast<float>(specular);
       m.shininess = static_cast<float>(shininess);
@@ -386,9 +399,9 @@ TEST(CameraRgb, EveryShadingVariantGivesTheDocumentedRadiance) {
       const std::size_t centre = 4 * (24 * 64 + 32);
       const double got = decodeSrgb(out.rgba[centre] / 255.0);
       // One 8-bit level near 0.4 is about 0.0035 in linear units; the sRGB fit adds up to 0.6 level.
-      EXPECT_NEAR(got, expected(with_lamp, specular), 0.006) << "lamp " << with_lamp << ", specular " << specular;
-      std::printf("lamp %d specular %.1f: rendered %.4f, Blinn-Phong %.4f\n", with_lamp, specular, got,
-                  expected(with_lamp, specular));
+      EXPECT_NEAR(got, expected(num_lights, specular), 0.006) << num_lights << " lights, specular " << specular;
+      std::printf("%zu lights, specular %.1f: rendered %.4f, Blinn-Phong %.4f\n", num_lights, specular, got,
+                  expected(num_lights, specular));
     }
 }
 
