@@ -27,6 +27,10 @@ target_link_libraries(twin_sensors
 add_executable(twin_bench_camera bench/bench_camera.cpp)
 target_link_libraries(twin_bench_camera PRIVATE twin_sensors twin_warnings)
 
+# The GL driver's per-pixel floor for the camera's targets: constant shader, full frame, readback.
+add_executable(twin_bench_gl_floor bench/bench_gl_floor.cpp)
+target_link_libraries(twin_bench_gl_floor PRIVATE twin_sensors twin_warnings)
+
 # Frame-cost benchmark of the two GelSight pads (see docs/sensors.md, "Tactile pads and F/T").
 add_executable(twin_bench_tactile bench/bench_tactile.cpp)
 target_link_libraries(twin_bench_tactile PRIVATE twin_sensors twin_warnings)
