@@ -70,21 +70,21 @@ vec3 encodeSrgb(vec3 c) {
   return mix(c * 12.92, fit, step(vec3(0.0031308), c));
 }
 void main() {
-  vec3 u_albedo = f_surface.rgb;  // the surface's constants under their uniforms' names
-  float u_specular = f_surface.a;
+  vec3 albedo = f_surface.rgb;
+  float specular = f_surface.a;
   vec3 n = (f_params.w != 0.0) ? cross(dFdx(v_pos_C), dFdy(v_pos_C)) : v_normal_C;
   n = normalize(n);
   vec3 v = normalize(-v_pos_C);
   float ndv = dot(n, v);
   if (ndv < 0.0) { n = -n; ndv = -ndv; }  // two-sided: mesh winding is not trusted
-  vec3 diffuse_w = u_albedo * (1.0 - u_specular);
-  vec3 radiance = f_ambient_rgb * u_albedo;
+  vec3 diffuse_w = albedo * (1.0 - specular);
+  vec3 radiance = f_ambient_rgb * albedo;
 )";
 
 const char* kFragmentTail = R"(  o_colour = vec4(encodeSrgb(radiance * f_gain_rgb), 1.0);
   o_depth_m = v_pos_C.z;
-  float lum = dot(u_albedo, vec3(0.2126, 0.7152, 0.0722));
-  o_material = vec4(lum, u_specular, ndv, f_params.z);
+  float lum = dot(albedo, vec3(0.2126, 0.7152, 0.0722));
+  o_material = vec4(lum, specular, ndv, f_params.z);
 }
 )";
 
@@ -107,7 +107,7 @@ std::string lightBlock(int i, bool point, bool specular) {
     s += "    float broad = pow(ndh, f_params.x * 0.0625);\n";
     s += "    float b2 = broad * broad, b4 = b2 * b2, b8 = b4 * b4;\n";
     s += "    float lobe = b8 * b8 + f_params.y * broad;\n";
-    s += "    radiance += e * (ndl * (diffuse_w + vec3(u_specular * lobe)));\n";
+    s += "    radiance += e * (ndl * (diffuse_w + vec3(specular * lobe)));\n";
   } else {
     // specular = 0: diffuse_w is the albedo and the highlight term is exactly zero.
     s += "    radiance += e * (ndl * diffuse_w);\n";

@@ -5,7 +5,9 @@
 // its kind and, on matte surfaces, no highlight. On llvmpipe, which shades on the CPU, that
 // saved about a third of the camera frame (measured in docs/sensors.md). The images are the same
 // as from one general shader, because every variant does the same arithmetic on the terms it
-// keeps and a term it drops is exactly zero.
+// keeps and a term it drops is exactly zero. The vertex shader is generated per variant too: it
+// passes the draw's constants, the lights' among them, to the fragment shader as flat varyings,
+// which llvmpipe reads for less than fragment-shader uniforms (camera_shaders.cpp).
 #include <cstdint>
 #include <string>
 
