@@ -70,9 +70,10 @@ double floorMs(int targets, int width, int height, int triangles, int frames) {
   fs += " }\n";
   const std::string vs = "#version 300 es\nlayout(location = 0) in vec3 p;\nvoid main() { gl_Position = vec4(p, 1.0); }\n";
   GLuint prog = glCreateProgram();
-  glAttachShader(prog, compile(GL_VERTEX_SHADER, vs));
-  glAttachShader(prog, compile(GL_FRAGMENT_SHADER, fs));
+  const GLuint shaders[2] = {compile(GL_VERTEX_SHADER, vs), compile(GL_FRAGMENT_SHADER, fs)};
+  for (GLuint sh : shaders) glAttachShader(prog, sh);
   glLinkProgram(prog);
+  for (GLuint sh : shaders) glDeleteShader(sh);
   glUseProgram(prog);
 
   // A grid of n x n quads over the whole image, so that per-triangle costs count as in a scene.
@@ -120,11 +121,12 @@ double floorMs(int targets, int width, int height, int triangles, int frames) {
     if (f >= 5) ms.push_back(nowMs() - t0);
   }
   const GLenum err = glGetError();
-  // The centre pixel proves the triangles were drawn (a silent no-op would time nothing).
+  // The centre pixel proves the triangles were drawn (a silent no-op would time nothing): red 0.5
+  // is 127 or 128, as the driver rounds.
   const std::size_t centre = 4 * (static_cast<std::size_t>(height / 2) * width + width / 2);
-  if (err != GL_NO_ERROR || colour[centre] != 128) {
-    std::fprintf(stderr, "twin_bench_gl_floor: GL error 0x%x or nothing drawn (centre red %d, expected 128)\n", err,
-                 colour[centre]);
+  if (err != GL_NO_ERROR || colour[centre] < 127 || colour[centre] > 128) {
+    std::fprintf(stderr, "twin_bench_gl_floor: GL error 0x%x or nothing drawn (centre red %d, expected 127 or 128)\n",
+                 err, colour[centre]);
     std::exit(1);
   }
   glDeleteBuffers(1, &vbo);
