@@ -51,7 +51,11 @@ const char* kVertexMain = R"(void main() {
 // Fragment cost dominates on llvmpipe (it is shaded on the CPU, 8 lanes at a time), so the
 // shader avoids transcendental functions where an exact identity or a tight fit exists: the sharp
 // highlight lobe is the glare lobe raised to the 16th power (4 squarings instead of a second pow),
-// and sRGB encoding uses a square-root fit (max error 0.6 of 255 levels) instead of pow(c, 1/2.4).
+// and sRGB encoding is a degree-5 polynomial in sqrt(c) instead of pow(c, 1/2.4). On llvmpipe a
+// square root is a full-precision vector sqrt (the costly part: the earlier fit's three nested
+// roots per channel took about 1.2 ms of the twin's frame), a polynomial is a few multiply-adds.
+// The coefficients are the minimax fit of 1.055 s^(5/6) - 0.055 over s = sqrt(c) in
+// [sqrt(0.0031308), 1] (Lawson's iteration); its largest error is 0.083 of one 8-bit level.
 const char* kFragmentHead = R"(#version 300 es
 precision highp float;
 in vec3 v_pos_C;
@@ -65,8 +69,8 @@ layout(location = 1) out float o_depth_m;
 layout(location = 2) out vec4 o_material;
 vec3 encodeSrgb(vec3 c) {
   c = clamp(c, 0.0, 1.0);
-  vec3 s1 = sqrt(c), s2 = sqrt(s1), s3 = sqrt(s2);
-  vec3 fit = 0.662002687 * s1 + 0.684122060 * s2 - 0.323583601 * s3 - 0.0225411470 * c;
+  vec3 s = sqrt(c);
+  vec3 fit = -0.0401096114 + s * (1.51795085 + s * (-1.40273699 + s * (2.03157712 + s * (-1.62366193 + s * 0.517304358))));
   return mix(c * 12.92, fit, step(vec3(0.0031308), c));
 }
 void main() {

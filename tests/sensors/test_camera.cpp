@@ -398,11 +398,37 @@ TEST(CameraRgb, EveryShadingVariantGivesTheDocumentedRadiance) {
       r.render(scene, cam, imaging, out);
       const std::size_t centre = 4 * (24 * 64 + 32);
       const double got = decodeSrgb(out.rgba[centre] / 255.0);
-      // One 8-bit level near 0.4 is about 0.0035 in linear units; the sRGB fit adds up to 0.6 level.
+      // One 8-bit level near 0.4 is about 0.0035 in linear units; the sRGB fit adds up to 0.083 level.
       EXPECT_NEAR(got, expected(num_lights, specular), 0.006) << num_lights << " lights, specular " << specular;
       std::printf("%zu lights, specular %.1f: rendered %.4f, Blinn-Phong %.4f\n", num_lights, specular, got,
                   expected(num_lights, specular));
     }
+}
+
+// The shader encodes sRGB with a polynomial fit (docs/sensors.md, "Shading") whose error is 0.083
+// of one 8-bit level. Lit by ambient alone, a white square must then round to the exact sRGB code:
+// for every code n, linear levels that encode to n + 0.35 and n + 0.65 must give n and n + 1 (a fit
+// off by more than 0.15 level somewhere fails), over the whole range, including the linear
+// segment below linear 0.0031308.
+TEST(CameraRgb, ColourIsEncodedWithTheSrgbCurve) {
+  MeshRenderer r(sharedContext());
+  RenderCamera cam;
+  cam.intrinsics = d435iIntrinsics(64, 48);
+  int wrong = 0;
+  for (int n = 0; n < 255; ++n)
+    for (double offset : {0.35, 0.65}) {
+      const double level = n + offset;  // the exact encoded value, in 8-bit levels
+      RenderScene scene;
+      scene.ambient = Eigen::Vector3f::Constant(static_cast<float>(decodeSrgb(level / 255.0)));
+      scene.meshes.push_back(square(1, 0.6, 1.0, 1.0f));
+      RenderOutput out;
+      r.render(scene, cam, ImagingParams{}, out);
+      const int got = out.rgba[4 * (24 * 64 + 32)];
+      const int want = offset < 0.5 ? n : n + 1;
+      if (got != want) ++wrong;
+      EXPECT_EQ(got, want) << "exact level " << level;
+    }
+  std::printf("sRGB encoding: %d of 510 codes off the exact rounding\n", wrong);
 }
 
 TEST(CameraRgb, SensorNoiseFollowsReadPlusShotModel) {
