@@ -58,7 +58,8 @@ struct MeshRenderer::Program {
   std::uint64_t frame_uniforms_set = 0;  // the frame whose camera, lights and imaging it holds
 };
 
-MeshRenderer::MeshRenderer(std::shared_ptr<EglContext> context) : context_(std::move(context)) {
+MeshRenderer::MeshRenderer(std::shared_ptr<EglContext> context, DepthReadFormat depth_read)
+    : context_(std::move(context)), force_rgba_depth_read_(depth_read == DepthReadFormat::kRgbaFloat) {
   TWIN_DEMAND(context_ != nullptr, "MeshRenderer needs an EGL context");
   context_->makeCurrent();
   const bool es32 = context_->glVersion().find("OpenGL ES 3.2") != std::string::npos;
@@ -161,13 +162,12 @@ void MeshRenderer::ensureTargets(int width_px, int height_px) {
   const GLenum draw_buffers[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
   glDrawBuffers(3, draw_buffers);
   // GLES only guarantees RGBA/FLOAT reads of float targets; reading R32F as GL_RED (4x less data)
-  // needs the implementation's blessing, which Mesa gives.
+  // needs the implementation's blessing, which Mesa gives. Without it, read RGBA and keep red.
   glReadBuffer(GL_COLOR_ATTACHMENT1);
   GLint fmt = 0, type = 0;
   glGetIntegerv(GL_IMPLEMENTATION_COLOR_READ_FORMAT, &fmt);
   glGetIntegerv(GL_IMPLEMENTATION_COLOR_READ_TYPE, &type);
-  if (!(fmt == GL_RED && type == GL_FLOAT))
-    throw EglError("mesh renderer: " + context_->glRenderer() + " cannot read an R32F target as GL_RED/GL_FLOAT");
+  depth_as_rgba_ = force_rgba_depth_read_ || !(fmt == GL_RED && type == GL_FLOAT);
   glViewport(0, 0, width_px, height_px);
   width_px_ = width_px;
   height_px_ = height_px;
@@ -387,7 +387,13 @@ void MeshRenderer::readback(RenderOutput& out) {
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glReadPixels(0, 0, width_px_, height_px_, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
   glReadBuffer(GL_COLOR_ATTACHMENT1);
-  glReadPixels(0, 0, width_px_, height_px_, GL_RED, GL_FLOAT, out.depth_m.data());
+  if (depth_as_rgba_) {
+    depth_rgba_.resize(4 * n);
+    glReadPixels(0, 0, width_px_, height_px_, GL_RGBA, GL_FLOAT, depth_rgba_.data());
+    for (std::size_t i = 0; i < n; ++i) out.depth_m[i] = depth_rgba_[4 * i];
+  } else {
+    glReadPixels(0, 0, width_px_, height_px_, GL_RED, GL_FLOAT, out.depth_m.data());
+  }
   glReadBuffer(GL_COLOR_ATTACHMENT2);
   glReadPixels(0, 0, width_px_, height_px_, GL_RGBA, GL_UNSIGNED_BYTE, out.material.data());
   pending_ = false;

@@ -92,12 +92,19 @@ struct RenderTimings {
   std::size_t uploaded_bytes = 0;
 };
 
+/// How the linear depth target (R32F) is read back. OpenGL ES only guarantees RGBA/FLOAT for float
+/// targets; the one-channel RED/FLOAT read moves a quarter of the data and is taken wherever the
+/// driver offers it (GL_IMPLEMENTATION_COLOR_READ_FORMAT/TYPE; Mesa does). Both give the same bits.
+enum class DepthReadFormat { kDriverChoice, kRgbaFloat };
+
 class MeshRenderer {
  public:
   static constexpr int kMaxLights = 4;
 
   /// The context must be current on the calling thread (it is made current on each call).
-  explicit MeshRenderer(std::shared_ptr<EglContext> context);
+  /// depth_read = kRgbaFloat forces the portable read (for tests of that path).
+  explicit MeshRenderer(std::shared_ptr<EglContext> context,
+                        DepthReadFormat depth_read = DepthReadFormat::kDriverChoice);
   ~MeshRenderer();
   MeshRenderer(const MeshRenderer&) = delete;
   MeshRenderer& operator=(const MeshRenderer&) = delete;
@@ -118,6 +125,9 @@ class MeshRenderer {
   std::size_t cachedMeshCount() const { return meshes_.size(); }
   const RenderTimings& lastTimings() const { return timings_; }
   EglContext& context() { return *context_; }
+  /// True when the depth target is read as RGBA/FLOAT (the driver offers no RED/FLOAT read, or
+  /// kRgbaFloat was asked for). Known after the first frame.
+  bool readsDepthAsRgba() const { return depth_as_rgba_; }
 
  private:
   struct GpuMesh;
@@ -131,6 +141,8 @@ class MeshRenderer {
   std::unordered_map<std::uint32_t, std::unique_ptr<Program>> programs_;
   unsigned fbo_ = 0, rb_colour_ = 0, rb_depth_lin_ = 0, rb_material_ = 0, rb_zbuffer_ = 0;
   int width_px_ = 0, height_px_ = 0;
+  bool force_rgba_depth_read_ = false, depth_as_rgba_ = false;
+  std::vector<float> depth_rgba_;  // readback scratch of the RGBA/FLOAT depth read
   bool pending_ = false;
   std::uint64_t frame_ = 0;
   RenderTimings timings_;

@@ -2,8 +2,10 @@
 // noise and invalid-pixel model, determinism under a seed, lighting, and YAML settings.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <numeric>
 
 #include "core/config.h"
@@ -174,6 +176,32 @@ TEST(CameraRenderer, StaticMeshesAreCachedAndDynamicOnesReuploaded) {
   EXPECT_NEAR(out.depth_m[60 * 160 + 80], 0.5f, 1e-5f);
   scene.meshes.push_back(scene.meshes[0]);
   EXPECT_THROW(r.render(scene, cam, {}, out), InvariantError);  // duplicate id
+}
+
+// The depth target is read as RED/FLOAT where the driver offers it and as RGBA/FLOAT (the read
+// every OpenGL ES driver must accept) where it does not: both reads must give the same images, bit
+// for bit, on a scene with several depths and the background.
+TEST(CameraRenderer, PortableDepthReadGivesTheSameImages) {
+  MeshRenderer fast(sharedContext());
+  MeshRenderer portable(sharedContext(), DepthReadFormat::kRgbaFloat);
+  RenderCamera cam;
+  cam.intrinsics = d435iIntrinsics(160, 120);
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 2.0, 0.8, 0.5f));
+  scene.meshes.push_back(uvSphere(2, 0.15, Eigen::Vector3d(0.1, 0.05, 1.0), 24, 48));
+  RenderOutput a, b;
+  fast.render(scene, cam, {}, a);
+  portable.render(scene, cam, {}, b);
+  EXPECT_TRUE(portable.readsDepthAsRgba());
+  std::printf("this driver's depth read: %s\n", fast.readsDepthAsRgba() ? "RGBA/FLOAT" : "RED/FLOAT");
+  ASSERT_EQ(a.depth_m.size(), b.depth_m.size());
+  EXPECT_EQ(std::memcmp(a.depth_m.data(), b.depth_m.data(), a.depth_m.size() * sizeof(float)), 0);
+  EXPECT_EQ(a.rgba, b.rgba);
+  EXPECT_EQ(a.material, b.material);
+  // The scene has hits at several depths and background pixels, so the comparison says something.
+  const auto hits = std::count_if(a.depth_m.begin(), a.depth_m.end(), [](float z) { return z > 0; });
+  EXPECT_GT(hits, 1000);
+  EXPECT_LT(hits, static_cast<long>(a.depth_m.size()));
 }
 
 TEST(CameraDepth, PlaneAtHalfMetreMatchesTheNoiseModel) {
