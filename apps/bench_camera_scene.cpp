@@ -92,6 +92,11 @@ void benchCameraScene(const std::string& scenario_path) {
   std::printf("| - wait for rasterisation + readback | %.2f | %.2f |\n", quantile(probe.readback_ms, 0.5),
               quantile(probe.readback_ms, 0.9));
   std::printf("| - D435i model (depth + RGB) | %.2f | %.2f |\n", quantile(probe.model_ms, 0.5), quantile(probe.model_ms, 0.9));
+  // The camera goal (<= 4 ms) is stated for render + readback alone: each frame's sum, so
+  // that its median is a frame's, not a sum of two medians.
+  std::vector<double> render_ms(probe.submit_ms.size());
+  for (std::size_t i = 0; i < render_ms.size(); ++i) render_ms[i] = probe.submit_ms[i] + probe.readback_ms[i];
+  std::printf("| render + readback (submit + wait) | %.2f | %.2f |\n", quantile(render_ms, 0.5), quantile(render_ms, 0.9));
   std::printf("| process CPU time (all threads) | %.2f | %.2f |\n", quantile(probe.cpu_ms, 0.5), quantile(probe.cpu_ms, 0.9));
 }
 #else
