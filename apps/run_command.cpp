@@ -44,6 +44,12 @@ void writeAtomically(const std::filesystem::path& path, const std::string& text)
 int run(const RunOptions& o) {
   try {
     const Scenario scenario = loadScenario(o.scenario);
+#ifdef TWIN_HAVE_SENSORS
+    // The sensors section is checked here, before anything is simulated or written, in every mode:
+    // a mistake in it is an error even in a run that does not emulate the sensors.
+    const SensorRigSettings sensors = scenario.sensors ? loadSensorRigSettings(*scenario.sensors, scenario.physics.step_us)
+                                                       : defaultSensorRigSettings();
+#endif
     std::filesystem::create_directories(o.out_dir);
     const std::filesystem::path dir(o.out_dir);
     const std::filesystem::path trace_tmp = dir / "trace.csv.tmp";
@@ -70,8 +76,6 @@ int run(const RunOptions& o) {
     } else {
 #ifdef TWIN_HAVE_SENSORS
       EpisodeDump dump(o.dump_dir, scenario.durationSeconds());
-      const SensorRigSettings sensors = scenario.sensors ? loadSensorRigSettings(*scenario.sensors, scenario.physics.step_us)
-                                                         : defaultSensorRigSettings();
       SensorRig rig(sensors, scenario.seed, dump);
       std::cerr << "twin run: sensors on, camera rendered by " << rig.rendererName() << std::endl;
       s = runScriptedEpisode(scenario, trace, &std::cerr, &rig);

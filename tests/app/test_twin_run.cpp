@@ -64,3 +64,26 @@ TEST(TwinRun, BadScenarioGivesExitCodeTwoAndKeepsEarlierOutputs) {
   EXPECT_NE(out.find("/nonexistent.yaml"), std::string::npos) << out;
   fs::remove_all(dir);
 }
+
+// The sensors section is checked before the trial starts, also in a run that does not emulate the
+// sensors (no --dump, no --method): a typo or an out-of-range value there is an error that names
+// the file and the field, and nothing is written.
+TEST(TwinRun, BadSensorSettingsAreAnErrorInEveryRunMode) {
+  const fs::path dir = fs::temp_directory_path() / ("twin_bad_sensors_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "o");
+  std::ofstream(dir / "o" / "summary.json") << "{\"earlier\": true}\n";
+  std::ofstream(dir / "range.yaml") << "sensors:\n  camera:\n    rgb: {light_scale: 5}\n";
+  std::ofstream(dir / "typo.yaml") << "sensors:\n  camera:\n    rgb: {light_scal: 1}\n";
+  std::string out;
+  EXPECT_EQ(runTwin("run " + (dir / "range.yaml").string() + " --out " + (dir / "o").string(), &out), 2);
+  EXPECT_NE(out.find("range.yaml: field 'sensors.camera.rgb.light_scale'"), std::string::npos) << out;
+  EXPECT_NE(out.find("[0.2, 2]"), std::string::npos) << out;
+  EXPECT_EQ(runTwin("run " + (dir / "typo.yaml").string() + " --out " + (dir / "o").string(), &out), 2);
+  EXPECT_NE(out.find("typo.yaml"), std::string::npos) << out;
+  EXPECT_NE(out.find("light_scal"), std::string::npos) << out;
+  EXPECT_EQ(slurp(dir / "o" / "summary.json"), "{\"earlier\": true}\n");
+  EXPECT_FALSE(fs::exists(dir / "o" / "trace.csv.tmp"));
+  EXPECT_FALSE(fs::exists(dir / "o" / "trace.csv"));
+  fs::remove_all(dir);
+}
