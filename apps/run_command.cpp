@@ -42,6 +42,13 @@ void writeAtomically(const std::filesystem::path& path, const std::string& text)
 }
 
 int run(const RunOptions& o) {
+  std::filesystem::path trace_tmp;  // set once opened; removed again if the run fails
+  auto fail = [&](const std::string& message, int rc) {
+    std::error_code ignored;
+    if (!trace_tmp.empty()) std::filesystem::remove(trace_tmp, ignored);
+    std::cerr << "twin run: error: " << message << std::endl;
+    return rc;
+  };
   try {
     const Scenario scenario = loadScenario(o.scenario);
 #ifdef TWIN_HAVE_SENSORS
@@ -52,7 +59,7 @@ int run(const RunOptions& o) {
 #endif
     std::filesystem::create_directories(o.out_dir);
     const std::filesystem::path dir(o.out_dir);
-    const std::filesystem::path trace_tmp = dir / "trace.csv.tmp";
+    trace_tmp = dir / "trace.csv.tmp";
     std::ofstream trace(trace_tmp);
     if (!trace) throw InputError(trace_tmp.string(), "", "cannot write the trace");
     std::cerr << "twin run: " << scenario.name << " (seed " << scenario.seed << "), " << scenario.durationSeconds()
@@ -95,8 +102,14 @@ int run(const RunOptions& o) {
               << (dir / "summary.json").string() << " and trace.csv" << std::endl;
     return s.sim_failure ? 3 : 0;
   } catch (const InputError& e) {
-    std::cerr << "twin run: error: " << e.what() << std::endl;
-    return 2;
+    return fail(e.what(), 2);
+  } catch (const std::filesystem::filesystem_error& e) {
+    // An output folder that cannot be made or written (--out or --dump under a file, no permission).
+    return fail(e.path1().string() + ": " + e.code().message() +
+                    " (cannot create or write the output folder; choose another --out or --dump)",
+                2);
+  } catch (const std::exception& e) {
+    return fail(e.what(), 3);  // the environment (e.g. no EGL for the camera) or an internal error
   }
 }
 

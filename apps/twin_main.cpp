@@ -1,5 +1,6 @@
 // twin: the command line of the flexible-grasping digital twin.
 #include <CLI/CLI.hpp>
+#include <exception>
 #include <iostream>
 
 #include "apps/bench_command.h"
@@ -19,6 +20,15 @@ int main(int argc, char** argv) {
 #ifdef TWIN_HAVE_CALIBRATION
   addCalibrateCommand(app);
 #endif
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);  // usage errors, and the exit codes the commands choose (CLI::RuntimeError)
+  } catch (const std::exception& e) {
+    // The last resort: an error no command turned into a message of its own (e.g. no EGL for the
+    // camera) still gets one and an exit code, not an abort.
+    std::cerr << "twin: error: " << e.what() << std::endl;
+    return 3;
+  }
   return 0;
 }

@@ -87,3 +87,25 @@ TEST(TwinRun, BadSensorSettingsAreAnErrorInEveryRunMode) {
   EXPECT_FALSE(fs::exists(dir / "o" / "trace.csv"));
   fs::remove_all(dir);
 }
+
+// An output folder that cannot be made (here: under a plain file) is an error with exit code 2
+// that names it, not an abort; the trial's earlier outputs stay and no temporary file is left.
+TEST(TwinRun, UnwritableOutputFolderIsAClearError) {
+  const fs::path dir = fs::temp_directory_path() / ("twin_unwritable_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "o");
+  std::ofstream(dir / "o" / "summary.json") << "{\"earlier\": true}\n";
+  std::ofstream(dir / "a_file") << "not a folder\n";
+  const std::string scenario = std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml";
+  std::string out;
+  EXPECT_EQ(runTwin("run " + scenario + " --out " + (dir / "a_file" / "o").string(), &out), 2);
+  EXPECT_NE(out.find((dir / "a_file" / "o").string()), std::string::npos) << out;
+  EXPECT_NE(out.find("cannot create or write the output folder"), std::string::npos) << out;
+  EXPECT_EQ(runTwin("run " + scenario + " --out " + (dir / "o").string() + " --dump " + (dir / "a_file" / "d").string(),
+                    &out),
+            2);
+  EXPECT_NE(out.find((dir / "a_file" / "d").string()), std::string::npos) << out;
+  EXPECT_EQ(slurp(dir / "o" / "summary.json"), "{\"earlier\": true}\n");
+  EXPECT_FALSE(fs::exists(dir / "o" / "trace.csv.tmp"));
+  fs::remove_all(dir);
+}
