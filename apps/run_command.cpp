@@ -109,7 +109,7 @@ int run(const RunOptions& o) {
                     " (cannot create or write the output folder; choose another --out or --dump)",
                 2);
   } catch (const std::exception& e) {
-    return fail(e.what(), 3);  // the environment (e.g. no EGL for the camera) or an internal error
+    return fail(e.what(), 4);  // the environment (e.g. no EGL for the camera) or an internal error
   }
 }
 

@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
     // The last resort: an error no command turned into a message of its own (e.g. no EGL for the
     // camera) still gets one and an exit code, not an abort.
     std::cerr << "twin: error: " << e.what() << std::endl;
-    return 3;
+    return 4;  // 3 means a simulation failure (README, "Exit codes")
   }
   return 0;
 }
