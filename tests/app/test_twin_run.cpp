@@ -109,3 +109,19 @@ TEST(TwinRun, UnwritableOutputFolderIsAClearError) {
   EXPECT_FALSE(fs::exists(dir / "o" / "trace.csv.tmp"));
   fs::remove_all(dir);
 }
+
+// An environment that cannot run the sensors (here: an EGL platform that does not exist) gets its
+// own exit code, 4, apart from a simulation failure (3), and a message that says what to change.
+TEST(TwinRun, EnvironmentErrorHasItsOwnExitCode) {
+  const fs::path dir = fs::temp_directory_path() / ("twin_env_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string scenario = std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml";
+  std::string out;
+  setenv("TWIN_EGL_PLATFORM", "no_such_platform", 1);
+  const int rc = runTwin("run " + scenario + " --out " + (dir / "o").string() + " --dump " + (dir / "d").string(), &out);
+  unsetenv("TWIN_EGL_PLATFORM");
+  EXPECT_EQ(rc, 4) << out;
+  EXPECT_NE(out.find("TWIN_EGL_PLATFORM"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "o" / "trace.csv.tmp"));
+  fs::remove_all(dir);
+}
