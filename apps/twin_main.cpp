@@ -6,6 +6,7 @@
 #include "apps/bench_command.h"
 #include "apps/catalog_command.h"
 #include "apps/run_command.h"
+#include "core/error.h"
 
 #ifdef TWIN_HAVE_CALIBRATION
 #include "apps/calibrate_command.h"
@@ -24,6 +25,9 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);  // usage errors, and the exit codes the commands choose (CLI::RuntimeError)
+  } catch (const twin::InputError& e) {
+    std::cerr << "twin: error: " << e.what() << std::endl;  // bad input a command did not catch itself
+    return 2;
   } catch (const std::exception& e) {
     // The last resort: an error no command turned into a message of its own (e.g. no EGL for the
     // camera) still gets one and an exit code, not an abort.
