@@ -16,6 +16,7 @@
 #endif
 #ifdef TWIN_HAVE_CONTROLLER
 #include "apps/trial/closed_loop_trial.h"
+#include "controller/grasp_methods.h"
 #endif
 
 namespace twin {
@@ -50,6 +51,19 @@ int run(const RunOptions& o) {
     return rc;
   };
   try {
+    // The options first: a bad one is an error before anything is loaded, simulated or written.
+    if (!o.method.empty()) {
+#ifdef TWIN_HAVE_CONTROLLER
+      try {
+        methodFlags(o.method);
+      } catch (const InputError&) {
+        throw InputError("command line", "--method", "unknown grasp method '" + o.method + "'; expected one of " + methodNames() +
+                                             " (or with '-' for '_')");
+      }
+#endif
+      if (!(o.max_duration_s > 0))
+        throw InputError("command line", "--max-duration", "expected a positive number of seconds, got " + std::to_string(o.max_duration_s));
+    }
     const Scenario scenario = loadScenario(o.scenario);
 #ifdef TWIN_HAVE_SENSORS
     // The sensors section is checked here, before anything is simulated or written, in every mode:

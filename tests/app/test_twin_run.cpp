@@ -125,3 +125,20 @@ TEST(TwinRun, EnvironmentErrorHasItsOwnExitCode) {
   EXPECT_FALSE(fs::exists(dir / "o" / "trace.csv.tmp"));
   fs::remove_all(dir);
 }
+
+// Bad options are errors that name the option, before the scenario is simulated or any output is
+// written (no output folder appears).
+TEST(TwinRun, BadOptionsAreErrorsBeforeAnythingIsWritten) {
+  const fs::path dir = fs::temp_directory_path() / ("twin_bad_options_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string scenario = std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml";
+  const std::string out_dir = (dir / "o").string();
+  std::string out;
+  EXPECT_EQ(runTwin("run " + scenario + " --out " + out_dir + " --method bogus", &out), 2);
+  EXPECT_NE(out.find("'--method'"), std::string::npos) << out;
+  EXPECT_NE(out.find("no_tactile"), std::string::npos) << out;  // the valid names are listed
+  EXPECT_EQ(runTwin("run " + scenario + " --out " + out_dir + " --method full --max-duration -5", &out), 2);
+  EXPECT_NE(out.find("'--max-duration'"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "o"));
+  fs::remove_all(dir);
+}
