@@ -42,6 +42,22 @@ void writeAtomically(const std::filesystem::path& path, const std::string& text)
   std::filesystem::rename(tmp, path);
 }
 
+/// Images already in a dump folder stay where this run writes none of the same name, so a folder
+/// reused for a shorter episode mixes two runs: say so (nothing is deleted).
+void warnAboutEarlierDump(const std::string& dump_dir) {
+  std::size_t images = 0;
+  std::error_code ec;
+  for (const char* sub : {"camera", "tactile"})
+    for (std::filesystem::directory_iterator it(std::filesystem::path(dump_dir) / sub, ec), end; !ec && it != end;
+         it.increment(ec))
+      if (it->path().extension() == ".png") ++images;
+  if (images > 0)
+    std::cerr << "twin run: warning: " << dump_dir << " already holds " << images << (images == 1 ? " image" : " images")
+              << " of an earlier dump; files of the same name are overwritten and the others stay "
+                 "(dump into an empty folder for one episode alone)"
+              << std::endl;
+}
+
 int run(const RunOptions& o) {
   std::filesystem::path trace_tmp;  // set once opened; removed again if the run fails
   auto fail = [&](const std::string& message, int rc) {
@@ -71,6 +87,7 @@ int run(const RunOptions& o) {
     const SensorRigSettings sensors = scenario.sensors ? loadSensorRigSettings(*scenario.sensors, scenario.physics.step_us)
                                                        : defaultSensorRigSettings();
 #endif
+    if (!o.dump_dir.empty()) warnAboutEarlierDump(o.dump_dir);
     std::filesystem::create_directories(o.out_dir);
     const std::filesystem::path dir(o.out_dir);
     trace_tmp = dir / "trace.csv.tmp";

@@ -142,3 +142,20 @@ TEST(TwinRun, BadOptionsAreErrorsBeforeAnythingIsWritten) {
   EXPECT_FALSE(fs::exists(dir / "o"));
   fs::remove_all(dir);
 }
+
+// A dump folder that already holds images gets a warning (the run would mix two episodes there)
+// and keeps them. The run is stopped early by an EGL platform that does not exist, after the check.
+TEST(TwinRun, DumpIntoAnEarlierDumpWarnsAndDeletesNothing) {
+  const fs::path dir = fs::temp_directory_path() / ("twin_old_dump_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "d" / "camera");
+  std::ofstream(dir / "d" / "camera" / "rgb_9999_t099.0000s.png") << "earlier";
+  const std::string scenario = std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml";
+  std::string out;
+  setenv("TWIN_EGL_PLATFORM", "no_such_platform", 1);
+  runTwin("run " + scenario + " --out " + (dir / "o").string() + " --dump " + (dir / "d").string(), &out);
+  unsetenv("TWIN_EGL_PLATFORM");
+  EXPECT_NE(out.find("already holds 1 image of an earlier dump"), std::string::npos) << out;
+  EXPECT_EQ(slurp(dir / "d" / "camera" / "rgb_9999_t099.0000s.png"), "earlier");
+  fs::remove_all(dir);
+}
