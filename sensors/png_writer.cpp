@@ -165,19 +165,4 @@ void writeContactSheet(const std::string& path, const std::vector<RgbImage>& ima
   writePngRgb8(path, sheet.width_px, sheet.height_px, sheet.rgb);
 }
 
-RgbImage depthToRgb(int width_px, int height_px, const std::vector<std::uint16_t>& depth_mm, int near_mm, int far_mm) {
-  RgbImage im;
-  im.width_px = width_px;
-  im.height_px = height_px;
-  im.rgb.assign(3ull * width_px * height_px, 0);
-  const double span = std::max(1, far_mm - near_mm);
-  for (std::size_t i = 0; i < depth_mm.size() && i < 1ull * width_px * height_px; ++i) {
-    if (depth_mm[i] == 0) continue;
-    const double t = std::clamp((far_mm - static_cast<double>(depth_mm[i])) / span, 0.0, 1.0);
-    const auto v = static_cast<std::uint8_t>(std::lround(30 + 225 * t));
-    im.rgb[3 * i] = im.rgb[3 * i + 1] = im.rgb[3 * i + 2] = v;
-  }
-  return im;
-}
-
 }  // namespace twin::sensors

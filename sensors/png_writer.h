@@ -32,7 +32,5 @@ RgbImage makeContactSheet(const std::vector<RgbImage>& images, int tile_height_p
 void writeContactSheet(const std::string& path, const std::vector<RgbImage>& images, int tile_height_px,
                        int columns = 0, int gap_px = 4);
 
-/// Depth (mm) as a viewable RGB image: near = bright, invalid = black, linear in [near_mm, far_mm].
-RgbImage depthToRgb(int width_px, int height_px, const std::vector<std::uint16_t>& depth_mm, int near_mm, int far_mm);
 
 }  // namespace twin::sensors

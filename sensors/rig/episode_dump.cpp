@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "sensors/depth_preview.h"
 
 namespace twin {
 namespace {
@@ -66,7 +67,8 @@ void EpisodeDump::onCameraFrame(const CameraFrameMsg& m, TimeUs) {
   const double t = toSeconds(m.capture_us);
   const double next = duration_s_ * static_cast<double>(sheet_rgb_.size()) / (kSheetFrames - 1);
   if (static_cast<int>(sheet_rgb_.size()) < kSheetFrames && t >= next) sheet_rgb_.push_back({w, h, m.rgb});
-  if (sheet_depth_.rgb.empty() && t >= duration_s_ / 2) sheet_depth_ = sensors::depthToRgb(w, h, m.depth_mm, 300, 1200);
+  if (sheet_depth_.rgb.empty() && t >= duration_s_ / 2)
+    sheet_depth_ = sensors::depthToRgb(w, h, m.depth_mm, sensors::depthPreviewRange(m.depth_mm));
 }
 
 std::string EpisodeDump::finish() {
@@ -74,7 +76,10 @@ std::string EpisodeDump::finish() {
   ft_csv_.flush();
   tactile_csv_.flush();
   std::vector<sensors::RgbImage> tiles = sheet_rgb_;
-  if (!sheet_depth_.rgb.empty()) tiles.push_back(sheet_depth_);
+  if (!sheet_depth_.rgb.empty()) {
+    tiles.push_back(sheet_depth_);
+    sensors::writePngRgb8(dir_ + "/depth_preview.png", sheet_depth_.width_px, sheet_depth_.height_px, sheet_depth_.rgb);
+  }
   for (const auto& t : strongest_tactile_)
     if (!t.rgb.empty()) tiles.push_back(t);
   const std::string path = dir_ + "/contact_sheet.png";
