@@ -2,10 +2,12 @@
 // error and exit code 2 without touching earlier outputs.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 namespace fs = std::filesystem;
 
@@ -157,5 +159,70 @@ TEST(TwinRun, DumpIntoAnEarlierDumpWarnsAndDeletesNothing) {
   unsetenv("TWIN_EGL_PLATFORM");
   EXPECT_NE(out.find("already holds 1 image of an earlier dump"), std::string::npos) << out;
   EXPECT_EQ(slurp(dir / "d" / "camera" / "rgb_9999_t099.0000s.png"), "earlier");
+  fs::remove_all(dir);
+}
+
+namespace {
+// The PNG header's bit depth and colour type (IHDR bytes 24 and 25); -1 if not a PNG.
+std::pair<int, int> pngFormat(const fs::path& p) {
+  const std::string s = slurp(p);
+  if (s.size() < 26 || s.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0 || s.compare(12, 4, "IHDR") != 0) return {-1, -1};
+  return {static_cast<unsigned char>(s[24]), static_cast<unsigned char>(s[25])};
+}
+std::size_t countFiles(const fs::path& dir, const std::string& prefix) {
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().rfind(prefix, 0) == 0 && e.path().extension() == ".png") ++n;
+  return n;
+}
+}  // namespace
+
+// `twin run --dump` writes what the issue asks for: camera RGB (8-bit) and depth (16-bit grey) per
+// frame at 30 Hz, both pads' GelSight images, the 2 kHz F/T stream delivered 4 ms after capture, the
+// pads' signals, the depth preview and the contact sheet.
+TEST(TwinRun, DumpWritesEverySensorsImagesAndStreams) {
+  const fs::path dir = fs::temp_directory_path() / ("twin_dump_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "short.yaml") << "name: short\nseed: 3\nobject:\n  cell_size_m: 0.013\n"
+                                       "  size_m: [0.065, 0.065, 0.065]\n  material: {density_kg_m3: 348}\n"
+                                       "grasp:\n  grasp_force_N: 2.0\n  hold_s: 0.2\n";
+  std::string out;
+  ASSERT_EQ(runTwin("run " + (dir / "short.yaml").string() + " --out " + (dir / "o").string() + " --dump " +
+                        (dir / "d").string(),
+                    &out),
+            0)
+      << out;
+  const std::string summary = slurp(dir / "o" / "summary.json");
+  const std::size_t at = summary.find("\"sim_time_s\": ");
+  ASSERT_NE(at, std::string::npos) << summary;
+  const double T = std::stod(summary.substr(at + 14));
+  // Camera and tactile at 30 Hz (the first capture at t = 0 or one period in; the last may be due
+  // after the end), F/T at 2 kHz.
+  const std::size_t frames = countFiles(dir / "d" / "camera", "rgb_");
+  EXPECT_NEAR(static_cast<double>(frames), 30 * T, 2) << T;
+  EXPECT_EQ(countFiles(dir / "d" / "camera", "depth_"), frames);
+  EXPECT_NEAR(static_cast<double>(countFiles(dir / "d" / "tactile", "left_")), 30 * T, 2);
+  EXPECT_EQ(countFiles(dir / "d" / "tactile", "right_"), countFiles(dir / "d" / "tactile", "left_"));
+  for (const auto& e : fs::directory_iterator(dir / "d" / "camera")) {
+    const bool depth = e.path().filename().string().rfind("depth_", 0) == 0;
+    EXPECT_EQ(pngFormat(e.path()), depth ? std::make_pair(16, 0) : std::make_pair(8, 2)) << e.path();
+  }
+  EXPECT_EQ(pngFormat(dir / "d" / "contact_sheet.png"), std::make_pair(8, 2));
+  EXPECT_EQ(pngFormat(dir / "d" / "depth_preview.png"), std::make_pair(8, 2));
+  // ft.csv: a header and one row per 0.5 ms sample, each delivered 4 ms after its capture.
+  std::ifstream ft(dir / "d" / "ft.csv");
+  std::string line;
+  std::getline(ft, line);
+  EXPECT_EQ(line.rfind("capture_s,delivered_s,fx_N", 0), 0u) << line;
+  std::size_t rows = 0;
+  while (std::getline(ft, line)) {
+    double capture = 0, delivered = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf", &capture, &delivered), 2) << line;
+    EXPECT_NEAR(delivered - capture, 0.004, 1e-6) << line;
+    ++rows;
+  }
+  EXPECT_NEAR(static_cast<double>(rows), 2000 * T, 10) << T;
+  EXPECT_EQ(slurp(dir / "d" / "tactile.csv").rfind("capture_s,delivered_s,finger,in_contact", 0), 0u);
   fs::remove_all(dir);
 }
