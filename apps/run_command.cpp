@@ -73,12 +73,13 @@ int run(const RunOptions& o) {
       try {
         methodFlags(o.method);
       } catch (const InputError&) {
-        throw InputError("command line", "--method", "unknown grasp method '" + o.method + "'; expected one of " + methodNames() +
-                                             " (or with '-' for '_')");
+        throw InputError("command line", "--method",
+                         "unknown grasp method '" + o.method + "'; expected one of " + methodNames() + " (or with '-' for '_')");
       }
 #endif
       if (!(o.max_duration_s > 0))
-        throw InputError("command line", "--max-duration", "expected a positive number of seconds, got " + std::to_string(o.max_duration_s));
+        throw InputError("command line", "--max-duration",
+                         "expected a positive number of seconds, got " + std::to_string(o.max_duration_s));
     }
     const Scenario scenario = loadScenario(o.scenario);
 #ifdef TWIN_HAVE_SENSORS

@@ -70,7 +70,8 @@ layout(location = 2) out vec4 o_material;
 vec3 encodeSrgb(vec3 c) {
   c = clamp(c, 0.0, 1.0);
   vec3 s = sqrt(c);
-  vec3 fit = -0.0401096114 + s * (1.51795085 + s * (-1.40273699 + s * (2.03157712 + s * (-1.62366193 + s * 0.517304358))));
+  vec3 fit = -0.0401096114 +
+             s * (1.51795085 + s * (-1.40273699 + s * (2.03157712 + s * (-1.62366193 + s * 0.517304358))));
   return mix(c * 12.92, fit, step(vec3(0.0031308), c));
 }
 void main() {

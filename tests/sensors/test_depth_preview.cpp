@@ -2,6 +2,7 @@
 // (red) over the frame's own 2nd-98th percentile of valid depths, invalid pixels black.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -42,6 +43,6 @@ TEST(DepthPreview, NearIsBlueFarIsRedInvalidIsBlack) {
   for (int mm = 500; mm <= 1000; mm += 10) ramp.push_back(static_cast<std::uint16_t>(mm));
   const RgbImage r = depthToRgb(static_cast<int>(ramp.size()), 1, ramp, DepthRange{500, 1000});
   for (std::size_t i = 1; i < ramp.size(); ++i)
-    EXPECT_FALSE(r.rgb[3 * i] == r.rgb[3 * i - 3] && r.rgb[3 * i + 1] == r.rgb[3 * i - 2] && r.rgb[3 * i + 2] == r.rgb[3 * i - 1])
+    EXPECT_FALSE(std::equal(&r.rgb[3 * i], &r.rgb[3 * i] + 3, &r.rgb[3 * (i - 1)]))
         << "same colour at " << ramp[i - 1] << " and " << ramp[i] << " mm";
 }
