@@ -277,11 +277,22 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--frames") frames = std::stoi(next());
+    // A number or a usage error (std::stoi would throw past main on "abc").
+    auto number = [&]() {
+      const std::string v = next();
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0') {
+        std::fprintf(stderr, "%s needs a number, got '%s'\n", a.c_str(), v.c_str());
+        std::exit(2);
+      }
+      return x;
+    };
+    if (a == "--frames") frames = static_cast<int>(number());
     else if (a == "--threads") threads = next();
-    else if (a == "--width") width = std::stoi(next());
-    else if (a == "--height") height = std::stoi(next());
-    else if (a == "--overlap-ms") overlap_ms = std::stod(next());
+    else if (a == "--width") width = static_cast<int>(number());
+    else if (a == "--height") height = static_cast<int>(number());
+    else if (a == "--overlap-ms") overlap_ms = number();
     else if (a == "--no-trim-fix") trim_fix = false;
     else if (a == "--no-cull") cull = false;
     else if (a == "--png") png = next();
@@ -290,6 +301,10 @@ int main(int argc, char** argv) {
                            "[--no-trim-fix] [--no-cull] [--png PREFIX]\n", argv[0]);
       return 2;
     }
+  }
+  if (frames < 1 || width < 16 || height < 16 || width > 8192 || height > 8192 || !(overlap_ms >= 0)) {
+    std::fprintf(stderr, "twin_bench_camera: need --frames >= 1, 16 <= --width, --height <= 8192 and --overlap-ms >= 0\n");
+    return 2;
   }
   std::stringstream list(threads);
   std::string item;

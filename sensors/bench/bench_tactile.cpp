@@ -41,7 +41,17 @@ double pct90(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int frames = argc > 1 ? std::max(10, std::atoi(argv[1])) : 200;
+  int frames = 200;
+  if (argc > 1) {
+    char* end = nullptr;
+    const long n = std::strtol(argv[1], &end, 10);
+    if (end == argv[1] || *end != '\0' || n < 10 || n > 1000000) {
+      std::fprintf(stderr, "usage: twin_bench_tactile [FRAMES (10 .. 1000000, default 200)] [sphere|load|none]; got '%s'\n",
+                   argv[1]);
+      return 2;
+    }
+    frames = static_cast<int>(n);
+  }
   GelSightParams p;
   Rng rng(7);
   GelSightModel left(p, rng.substream("tactile_left"), 0), right(p, rng.substream("tactile_right"), 1);
