@@ -1,5 +1,6 @@
-// The command line as a user meets it: `twin run` writes its outputs, and bad input gets a clear
-// error and exit code 2 without touching earlier outputs.
+// The command line as a user meets it: `twin run` writes its outputs (and with --dump the sensors'),
+// bad input gets a clear error and exit code 2 without touching earlier outputs, and an environment
+// that cannot run the sensors exit code 4.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -27,19 +28,35 @@ std::string slurp(const fs::path& p) {
   ss << in.rdbuf();
   return ss.str();
 }
-}  // namespace
-
-TEST(TwinRun, WritesTraceAndSummaryWithTheDocumentedKeys) {
-  const fs::path dir = fs::temp_directory_path() / ("twin_run_" + std::to_string(::getpid()));
+// An empty folder of this test's own under the temp folder (any earlier one removed).
+fs::path freshDir(const std::string& stem) {
+  const fs::path dir = fs::temp_directory_path() / (stem + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  // A short variant of the default scenario (same object, a 0.2 s hold).
+  return dir;
+}
+// An output folder holding an earlier run's summary, which a failed run must leave alone.
+const char* const kEarlierSummary = "{\"earlier\": true}\n";
+void seedEarlierOutputs(const fs::path& out_dir) {
+  fs::create_directories(out_dir);
+  std::ofstream(out_dir / "summary.json") << kEarlierSummary;
+}
+std::string defaultScenario() { return std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml"; }
+// A short variant of the default scenario (same object, a 0.2 s hold).
+fs::path writeShortScenario(const fs::path& dir) {
   std::ofstream(dir / "short.yaml") << "name: short\nseed: 3\nrobot:\n  urdf: " << TWIN_SOURCE_DIR
                                      << "/assets/robots/ur5e_gripper.urdf\nobject:\n  cell_size_m: 0.013\n"
                                         "  size_m: [0.065, 0.065, 0.065]\n  material: {density_kg_m3: 348}\n"
                                         "grasp:\n  grasp_force_N: 2.0\n  hold_s: 0.2\n";
+  return dir / "short.yaml";
+}
+}  // namespace
+
+TEST(TwinRun, WritesTraceAndSummaryWithTheDocumentedKeys) {
+  const fs::path dir = freshDir("twin_run");
+  const fs::path scenario = writeShortScenario(dir);
   std::string out;
-  ASSERT_EQ(runTwin("run " + (dir / "short.yaml").string() + " --out " + (dir / "o").string(), &out), 0) << out;
+  ASSERT_EQ(runTwin("run " + scenario.string() + " --out " + (dir / "o").string(), &out), 0) << out;
   const std::string summary = slurp(dir / "o" / "summary.json");
   for (const char* key : {"\"success\"", "\"sim_failure\"", "\"sim_time_s\"", "\"wall_time_s\"", "\"real_time_factor\"",
                           "\"lift_height_m\"", "\"slip_m\"", "\"peak_contact_pressure_kPa\"", "\"max_indentation_mm\"",
@@ -52,16 +69,14 @@ TEST(TwinRun, WritesTraceAndSummaryWithTheDocumentedKeys) {
 }
 
 TEST(TwinRun, BadScenarioGivesExitCodeTwoAndKeepsEarlierOutputs) {
-  const fs::path dir = fs::temp_directory_path() / ("twin_bad_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir / "o");
-  std::ofstream(dir / "o" / "summary.json") << "{\"earlier\": true}\n";
+  const fs::path dir = freshDir("twin_bad");
+  seedEarlierOutputs(dir / "o");
   std::ofstream(dir / "bad.yaml") << "object:\n  shape: cube\n";
   std::string out;
   EXPECT_EQ(runTwin("run " + (dir / "bad.yaml").string() + " --out " + (dir / "o").string(), &out), 2);
   EXPECT_NE(out.find("bad.yaml: field 'object.shape'"), std::string::npos) << out;
   EXPECT_NE(out.find("sphere, ellipsoid, box"), std::string::npos) << out;
-  EXPECT_EQ(slurp(dir / "o" / "summary.json"), "{\"earlier\": true}\n");
+  EXPECT_EQ(slurp(dir / "o" / "summary.json"), kEarlierSummary);
   EXPECT_NE(runTwin("run /nonexistent.yaml", &out), 0);
   EXPECT_NE(out.find("/nonexistent.yaml"), std::string::npos) << out;
   fs::remove_all(dir);
@@ -71,10 +86,8 @@ TEST(TwinRun, BadScenarioGivesExitCodeTwoAndKeepsEarlierOutputs) {
 // sensors (no --dump, no --method): a typo or an out-of-range value there is an error that names
 // the file and the field, and nothing is written.
 TEST(TwinRun, BadSensorSettingsAreAnErrorInEveryRunMode) {
-  const fs::path dir = fs::temp_directory_path() / ("twin_bad_sensors_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir / "o");
-  std::ofstream(dir / "o" / "summary.json") << "{\"earlier\": true}\n";
+  const fs::path dir = freshDir("twin_bad_sensors");
+  seedEarlierOutputs(dir / "o");
   std::ofstream(dir / "range.yaml") << "sensors:\n  camera:\n    rgb: {light_scale: 5}\n";
   std::ofstream(dir / "typo.yaml") << "sensors:\n  camera:\n    rgb: {light_scal: 1}\n";
   std::string out;
@@ -84,7 +97,7 @@ TEST(TwinRun, BadSensorSettingsAreAnErrorInEveryRunMode) {
   EXPECT_EQ(runTwin("run " + (dir / "typo.yaml").string() + " --out " + (dir / "o").string(), &out), 2);
   EXPECT_NE(out.find("typo.yaml"), std::string::npos) << out;
   EXPECT_NE(out.find("light_scal"), std::string::npos) << out;
-  EXPECT_EQ(slurp(dir / "o" / "summary.json"), "{\"earlier\": true}\n");
+  EXPECT_EQ(slurp(dir / "o" / "summary.json"), kEarlierSummary);
   EXPECT_FALSE(fs::exists(dir / "o" / "trace.csv.tmp"));
   EXPECT_FALSE(fs::exists(dir / "o" / "trace.csv"));
   fs::remove_all(dir);
@@ -93,12 +106,10 @@ TEST(TwinRun, BadSensorSettingsAreAnErrorInEveryRunMode) {
 // An output folder that cannot be made (here: under a plain file) is an error with exit code 2
 // that names it, not an abort; the trial's earlier outputs stay and no temporary file is left.
 TEST(TwinRun, UnwritableOutputFolderIsAClearError) {
-  const fs::path dir = fs::temp_directory_path() / ("twin_unwritable_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir / "o");
-  std::ofstream(dir / "o" / "summary.json") << "{\"earlier\": true}\n";
+  const fs::path dir = freshDir("twin_unwritable");
+  seedEarlierOutputs(dir / "o");
   std::ofstream(dir / "a_file") << "not a folder\n";
-  const std::string scenario = std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml";
+  const std::string scenario = defaultScenario();
   std::string out;
   EXPECT_EQ(runTwin("run " + scenario + " --out " + (dir / "a_file" / "o").string(), &out), 2);
   EXPECT_NE(out.find((dir / "a_file" / "o").string()), std::string::npos) << out;
@@ -107,7 +118,7 @@ TEST(TwinRun, UnwritableOutputFolderIsAClearError) {
                     &out),
             2);
   EXPECT_NE(out.find((dir / "a_file" / "d").string()), std::string::npos) << out;
-  EXPECT_EQ(slurp(dir / "o" / "summary.json"), "{\"earlier\": true}\n");
+  EXPECT_EQ(slurp(dir / "o" / "summary.json"), kEarlierSummary);
   EXPECT_FALSE(fs::exists(dir / "o" / "trace.csv.tmp"));
   fs::remove_all(dir);
 }
@@ -115,9 +126,8 @@ TEST(TwinRun, UnwritableOutputFolderIsAClearError) {
 // An environment that cannot run the sensors (here: an EGL platform that does not exist) gets its
 // own exit code, 4, apart from a simulation failure (3), and a message that says what to change.
 TEST(TwinRun, EnvironmentErrorHasItsOwnExitCode) {
-  const fs::path dir = fs::temp_directory_path() / ("twin_env_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  const std::string scenario = std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml";
+  const fs::path dir = freshDir("twin_env");
+  const std::string scenario = defaultScenario();
   std::string out;
   setenv("TWIN_EGL_PLATFORM", "no_such_platform", 1);
   const int rc = runTwin("run " + scenario + " --out " + (dir / "o").string() + " --dump " + (dir / "d").string(), &out);
@@ -131,9 +141,8 @@ TEST(TwinRun, EnvironmentErrorHasItsOwnExitCode) {
 // Bad options are errors that name the option, before the scenario is simulated or any output is
 // written (no output folder appears).
 TEST(TwinRun, BadOptionsAreErrorsBeforeAnythingIsWritten) {
-  const fs::path dir = fs::temp_directory_path() / ("twin_bad_options_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  const std::string scenario = std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml";
+  const fs::path dir = freshDir("twin_bad_options");
+  const std::string scenario = defaultScenario();
   const std::string out_dir = (dir / "o").string();
   std::string out;
   EXPECT_EQ(runTwin("run " + scenario + " --out " + out_dir + " --method bogus", &out), 2);
@@ -148,11 +157,10 @@ TEST(TwinRun, BadOptionsAreErrorsBeforeAnythingIsWritten) {
 // A dump folder that already holds images gets a warning (the run would mix two episodes there)
 // and keeps them. The run is stopped early by an EGL platform that does not exist, after the check.
 TEST(TwinRun, DumpIntoAnEarlierDumpWarnsAndDeletesNothing) {
-  const fs::path dir = fs::temp_directory_path() / ("twin_old_dump_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = freshDir("twin_old_dump");
   fs::create_directories(dir / "d" / "camera");
   std::ofstream(dir / "d" / "camera" / "rgb_9999_t099.0000s.png") << "earlier";
-  const std::string scenario = std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml";
+  const std::string scenario = defaultScenario();
   std::string out;
   setenv("TWIN_EGL_PLATFORM", "no_such_platform", 1);
   runTwin("run " + scenario + " --out " + (dir / "o").string() + " --dump " + (dir / "d").string(), &out);
@@ -181,16 +189,10 @@ std::size_t countFiles(const fs::path& dir, const std::string& prefix) {
 // frame at 30 Hz, both pads' GelSight images, the 2 kHz F/T stream delivered 4 ms after capture, the
 // pads' signals, the depth preview and the contact sheet.
 TEST(TwinRun, DumpWritesEverySensorsImagesAndStreams) {
-  const fs::path dir = fs::temp_directory_path() / ("twin_dump_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / "short.yaml") << "name: short\nseed: 3\nobject:\n  cell_size_m: 0.013\n"
-                                       "  size_m: [0.065, 0.065, 0.065]\n  material: {density_kg_m3: 348}\n"
-                                       "grasp:\n  grasp_force_N: 2.0\n  hold_s: 0.2\n";
+  const fs::path dir = freshDir("twin_dump");
+  const fs::path scenario = writeShortScenario(dir);
   std::string out;
-  ASSERT_EQ(runTwin("run " + (dir / "short.yaml").string() + " --out " + (dir / "o").string() + " --dump " +
-                        (dir / "d").string(),
-                    &out),
+  ASSERT_EQ(runTwin("run " + scenario.string() + " --out " + (dir / "o").string() + " --dump " + (dir / "d").string(), &out),
             0)
       << out;
   const std::string summary = slurp(dir / "o" / "summary.json");
