@@ -28,10 +28,10 @@ namespace {
 class CameraCostProbe : public StepListener {
  public:
   explicit CameraCostProbe(const SensorRigSettings& settings)
-      : timing_(settings.timing), camera_(settings.camera), rng_(Rng(1).substream("camera")) {
+      : timing_(settings.timing), lights_(settings.lights), camera_(settings.camera), rng_(Rng(1).substream("camera")) {
     camera_.setPose(settings.camera.X_WC);
   }
-  void start(const GraspScene& scene) override { render_ = std::make_unique<SceneRender>(scene); }
+  void start(const GraspScene& scene) override { render_ = std::make_unique<SceneRender>(scene, lights_); }
   void afterStep(const GraspScene& scene, TimeUs now_us) override {
     if (!isDue(now_us, timing_.camera_period_us, timing_.camera_phase_us)) return;
     const sensors::RenderScene& rs = render_->update(scene);
@@ -53,6 +53,7 @@ class CameraCostProbe : public StepListener {
 
  private:
   SensorTiming timing_;
+  std::vector<sensors::Light> lights_;
   sensors::RgbdCamera camera_;
   Rng rng_;
   std::unique_ptr<SceneRender> render_;

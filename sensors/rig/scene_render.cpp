@@ -22,7 +22,7 @@ sensors::RenderMesh boxMesh(std::uint64_t id, const Eigen::Vector3d& half, const
 
 }  // namespace
 
-SceneRender::SceneRender(const GraspScene& scene) {
+SceneRender::SceneRender(const GraspScene& scene, const std::vector<sensors::Light>& lights) {
   std::uint64_t id = 1;
   // Table: the box the physics uses, a light wood colour.
   scene_.meshes.push_back(boxMesh(id++, GraspScene::tableHalfExtents(), GraspScene::tablePose()));
@@ -55,14 +55,7 @@ SceneRender::SceneRender(const GraspScene& scene) {
   obj.cull_back_faces = true;
   object_mesh_ = scene_.meshes.size();
   scene_.meshes.push_back(std::move(obj));
-  sensors::Light key;
-  key.vector_W = Eigen::Vector3d(0.3, 0.4, -1.0);
-  key.intensity = 0.9f;
-  scene_.lights.push_back(key);
-  sensors::Light fill;
-  fill.vector_W = Eigen::Vector3d(-0.5, -0.2, -0.6);
-  fill.intensity = 0.3f;
-  scene_.lights.push_back(fill);
+  scene_.lights = lights;
 }
 
 const sensors::RenderScene& SceneRender::update(const GraspScene& scene) {

@@ -11,7 +11,8 @@ class GraspScene;
 
 class SceneRender {
  public:
-  explicit SceneRender(const GraspScene& scene);
+  /// lights: the scene's lights (SensorRigSettings::lights), at most MeshRenderer::kMaxLights.
+  SceneRender(const GraspScene& scene, const std::vector<sensors::Light>& lights);
   /// Updates poses and the object's surface to the scene's current state.
   const sensors::RenderScene& update(const GraspScene& scene);
 

@@ -9,6 +9,16 @@ Eigen::Isometry3d defaultCameraPose() {
   return sensors::lookAt(Eigen::Vector3d(-0.62, 0.18, 0.30), Eigen::Vector3d(-0.45, -0.13, 0.06));
 }
 
+std::vector<sensors::Light> defaultSceneLights() {
+  sensors::Light key;
+  key.vector_W = Eigen::Vector3d(0.3, 0.4, -1.0);
+  key.intensity = 0.9f;
+  sensors::Light fill;
+  fill.vector_W = Eigen::Vector3d(-0.5, -0.2, -0.6);
+  fill.intensity = 0.3f;
+  return {key, fill};
+}
+
 SensorRig::SensorRig(const SensorRigSettings& settings, std::uint64_t seed, MessageSink& sink)
     : settings_(settings),
       sink_(sink),
@@ -44,7 +54,7 @@ SensorRig::~SensorRig() {
 void SensorRig::start(const GraspScene& scene) {
   wrench_ = std::make_unique<SceneWrench>(scene);
   for (int f = 0; f < 2; ++f) pad_inputs_[f] = std::make_unique<PadContactInput>(scene, f, settings_.gelsight.grid);
-  if (camera_) render_ = std::make_unique<SceneRender>(scene);
+  if (camera_) render_ = std::make_unique<SceneRender>(scene, settings_.lights);
 }
 
 void SensorRig::afterStep(const GraspScene& scene, TimeUs now_us) {

@@ -35,12 +35,17 @@ class MessageSink {
   virtual void onCameraFrame(const CameraFrameMsg& msg, TimeUs delivered_us) = 0;
 };
 
+/// A key light from above the table, front right, and a weaker fill from the left.
+std::vector<sensors::Light> defaultSceneLights();
+
 struct SensorRigSettings {
   SensorTiming timing;
   FtSensorParams ft;
   GelSightParams gelsight;
   sensors::CameraSettings camera;   ///< X_WC defaults to a view of the table from the robot's left
   bool camera_enabled = true;
+  /// The scene's lights as the camera sees them (at most MeshRenderer::kMaxLights), world frame.
+  std::vector<sensors::Light> lights = defaultSceneLights();
 };
 
 /// The default camera pose: about 0.43 m from the default object, looking down at it from the front left.

@@ -12,14 +12,52 @@ SensorRigSettings defaultSensorRigSettings() {
   return s;
 }
 
+namespace {
+
+// One entry of `lights:`: {kind: directional, direction: [x, y, z]} (the way the light travels,
+// world frame) or {kind: point, position_m: [x, y, z]}; colour [1, 1, 1] (linear RGB, each 0..1),
+// intensity (directional: irradiance scale; point: irradiance at 1 m).
+sensors::Light loadLight(const ConfigNode& n) {
+  n.allowOnly({"kind", "direction", "position_m", "colour", "intensity"});
+  sensors::Light l;
+  const bool point = n.choice("kind", "directional", {"directional", "point"}) == "point";
+  l.kind = point ? sensors::Light::Kind::Point : sensors::Light::Kind::Directional;
+  if (point) {
+    if (n.has("direction")) n.fail("direction", "a point light has a position_m, not a direction");
+    const auto p = n.vector("position_m", 3);
+    l.vector_W = Eigen::Vector3d(p[0], p[1], p[2]);
+  } else {
+    if (n.has("position_m")) n.fail("position_m", "a directional light has a direction, not a position_m");
+    const auto d = n.vector("direction", 3);
+    l.vector_W = Eigen::Vector3d(d[0], d[1], d[2]);
+    if (l.vector_W.norm() < 1e-9) n.fail("direction", "must be a non-zero vector");
+  }
+  const auto c = n.vector("colour", 3, {1, 1, 1});
+  for (double v : c)
+    if (!(v >= 0 && v <= 1)) n.fail("colour", "expected three numbers in [0, 1] (linear RGB)");
+  l.colour = Eigen::Vector3f(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
+  l.intensity = static_cast<float>(n.numberIn("intensity", 1.0, 0.0, 100.0));
+  return l;
+}
+
+}  // namespace
+
 SensorRigSettings loadSensorRigSettings(const ConfigNode& n, TimeUs step_us) {
-  n.allowOnly({"timing", "camera_enabled", "camera", "tactile", "ft"});
+  n.allowOnly({"timing", "camera_enabled", "camera", "lights", "tactile", "ft"});
   SensorRigSettings s = defaultSensorRigSettings();
   s.camera_enabled = n.boolean("camera_enabled", true);
   if (auto t = n.optionalMap("timing")) s.timing = loadSensorTiming(*t, step_us);
   if (auto c = n.optionalMap("camera")) {
     s.camera = sensors::loadCameraSettings(*c);
     if (!c->has("position_m")) s.camera.X_WC = defaultCameraPose();
+  }
+  if (n.has("lights")) {
+    const std::vector<ConfigNode> lights = n.sequence("lights");
+    if (lights.size() > static_cast<std::size_t>(sensors::MeshRenderer::kMaxLights))
+      n.fail("lights", "at most " + std::to_string(sensors::MeshRenderer::kMaxLights) + " lights, got " +
+                           std::to_string(lights.size()));
+    s.lights.clear();
+    for (const ConfigNode& l : lights) s.lights.push_back(loadLight(l));
   }
   if (auto t = n.optionalMap("tactile")) s.gelsight = loadGelSightParams(*t);
   if (auto f = n.optionalMap("ft")) {

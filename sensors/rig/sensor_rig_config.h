@@ -1,7 +1,13 @@
 #pragma once
 // The scenario's `sensors:` section: timing, camera_enabled, camera (pose, intrinsics, depth and RGB models,
-// lighting), tactile pads (gel, optics, pipeline, degradation) and the wrist F/T (preset, age).
-// Unknown keys and bad values are errors naming the file and the field.
+// light level and colour temperature), lights (the scene's lights: kind, direction or position,
+// colour, intensity; at most 4), tactile pads (gel, optics, pipeline, degradation) and the wrist F/T
+// (preset, age). Unknown keys and bad values are errors naming the file and the field.
+//
+//   sensors:
+//     lights:                     # replaces the default key and fill lights (defaultSceneLights)
+//       - {kind: directional, direction: [0.3, 0.4, -1.0], intensity: 0.9}   # the way it travels, W
+//       - {kind: point, position_m: [-0.4, 0.2, 0.5], intensity: 0.05, colour: [1.0, 0.8, 0.6]}
 #include "core/config.h"
 #include "sensors/rig/sensor_rig.h"
 

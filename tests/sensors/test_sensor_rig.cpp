@@ -119,7 +119,7 @@ TEST(SensorRig, CameraFramesFromTheWorkerEqualInlineCapturesAtTheSameTicks) {
   const std::uint64_t seed = 5;
   SensorRig rig(settings, seed, rec);
   rig.start(scene);
-  SceneRender inline_render(scene);
+  SceneRender inline_render(scene, settings.lights);
   sensors::RgbdCamera inline_camera(settings.camera);
   Rng inline_rng = Rng(seed).substream("camera");
   std::vector<CameraFrameMsg> expected;
