@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "core/config.h"
@@ -284,4 +285,27 @@ TEST(SensorRig, ScenarioSensorSectionIsValidatedWithFieldNames) {
       500);
   EXPECT_FALSE(s.camera_enabled);
   EXPECT_GT(s.ft.force_noise_sigma_N.x(), 1.0);  // the FT 300's 1.2 N, aged
+}
+
+// Every scenario shipped in assets/scenarios loads, its sensors section included (so an example
+// cannot drift from the schema), and the degraded-sensors example really degrades what it says.
+TEST(SensorRig, EveryShippedScenarioLoadsWithItsSensorSection) {
+  int loaded = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(TWIN_SOURCE_DIR) + "/assets/scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    const Scenario s = loadScenario(e.path().string());
+    const SensorRigSettings rig = s.sensors ? loadSensorRigSettings(*s.sensors, s.physics.step_us) : defaultSensorRigSettings();
+    ++loaded;
+    if (e.path().filename() != "degraded_sensors.yaml") continue;
+    const SensorRigSettings d = defaultSensorRigSettings();
+    EXPECT_GT(rig.ft.force_noise_sigma_N.x(), d.ft.force_noise_sigma_N.x());  // aged
+    EXPECT_LT(rig.gelsight.degradation.led_intensity[0], 1.0);
+    EXPECT_GT(rig.gelsight.degradation.dead_pixel_fraction, 0.0);
+    EXPECT_LT(rig.camera.rgb.light_scale, 1.0);
+    EXPECT_NE(rig.camera.rgb.illuminant_K, rig.camera.rgb.white_balance_K);
+    ASSERT_EQ(rig.lights.size(), 2u);
+    EXPECT_EQ(rig.lights[1].kind, sensors::Light::Kind::Point);
+  }
+  EXPECT_GE(loaded, 2);
 }
