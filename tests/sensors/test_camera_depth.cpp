@@ -1,0 +1,159 @@
+// The emulated D435i depth: the noise model on a plane, invalid pixels (left band, occlusion edges,
+// dark and specular surfaces, range), and determinism under a seed.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/error.h"
+#include "sensors/rgbd_camera.h"
+#include "camera_test_scenes.h"
+
+using namespace twin;
+using namespace twin::sensors;
+using namespace twin::sensors::test;
+
+TEST(CameraDepth, PlaneAtHalfMetreMatchesTheNoiseModel) {
+  CameraSettings s;
+  RgbdCamera cam(s, sharedContext());
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 0.5, 2.0, 0.5f));
+  Rng rng(1);
+  const CameraFrameMsg f = cam.capture(scene, 1000, rng);
+  EXPECT_EQ(f.capture_us, 1000);
+  ASSERT_EQ(f.depth_mm.size(), 640u * 480u);
+  double n = 0, sum = 0, sum2 = 0;
+  for (std::uint16_t d : f.depth_mm)
+    if (d) {
+      n += 1;
+      sum += d;
+      sum2 += static_cast<double>(d) * d;
+    }
+  ASSERT_GT(n, 0.9 * 640 * 480);
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  const double rms_mm = depthNoiseRms_m(0.5, s) * 1000;
+  EXPECT_NEAR(rms_mm, 1.19, 0.01);  // 0.5^2 * 0.08 / (337.2 px * 0.05 m)
+  std::printf("plane at 0.5 m: mean %.3f mm, sd %.3f mm, model RMS %.3f mm, %.0f valid\n", mean, sd, rms_mm, n);
+  EXPECT_NEAR(mean, 500.0, 1.0);
+  EXPECT_NEAR(sd, rms_mm, 0.3 * rms_mm);
+}
+
+TEST(CameraDepth, MidGreyPlaneHasNoInvalidPixelsBeyondTheLeftBand) {
+  CameraSettings s;
+  RgbdCamera cam(s, sharedContext());
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 0.5, 2.0, 0.5f));
+  Rng rng(2);
+  const CameraFrameMsg f = cam.capture(scene, 0, rng);
+  // The right imager, 50 mm to the right, does not see the leftmost f*B/Z columns (33.7 px here).
+  const double band_px = stereoFocalPx(s) * s.depth.baseline_m / 0.5;
+  int invalid_outside = 0, valid_inside = 0;
+  for (int v = 0; v < 480; ++v)
+    for (int u = 0; u < 640; ++u) {
+      const bool invalid = f.depth_mm[static_cast<std::size_t>(v) * 640 + u] == 0;
+      if (u >= band_px + 1 && invalid) ++invalid_outside;
+      if (u <= band_px - 1 && !invalid) ++valid_inside;
+    }
+  EXPECT_EQ(invalid_outside, 0);
+  EXPECT_EQ(valid_inside, 0);
+  // Without the stereo geometry there is nothing left to invalidate on this plane.
+  s.depth.stereo_occlusion = false;
+  RgbdCamera flat(s, sharedContext());
+  const CameraFrameMsg g = flat.capture(scene, 0, rng);
+  EXPECT_EQ(std::count(g.depth_mm.begin(), g.depth_mm.end(), 0), 0);
+}
+
+TEST(CameraDepth, OcclusionEdgeLeavesAnInvalidBandOnTheFarSurface) {
+  CameraSettings s;
+  RgbdCamera cam(s, sharedContext());
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 0.8, 3.0, 0.5f));   // background
+  scene.meshes.push_back(square(2, 0.4, 0.1, 0.5f));   // occluder, 0.2 m wide, centred
+  Rng rng(3);
+  const CameraFrameMsg f = cam.capture(scene, 0, rng);
+  const auto& truth = cam.groundTruth().depth_m;
+  const int v = 240;
+  const std::size_t row = static_cast<std::size_t>(v) * 640;
+  int left = -1, right = -1;
+  for (int u = 0; u < 640; ++u)
+    if (truth[row + u] > 0 && truth[row + u] < 0.6f) {
+      if (left < 0) left = u;
+      right = u;
+    }
+  ASSERT_GT(left, 100);
+  // Band left of the occluder: f*B*(1/0.4 - 1/0.8) = 21.1 px.
+  const double expected = stereoFocalPx(s) * s.depth.baseline_m * (1 / 0.4 - 1 / 0.8);
+  int band = 0;
+  for (int u = left - 1; u >= 0 && f.depth_mm[row + u] == 0; --u) ++band;
+  std::printf("occluder left edge at u=%d: invalid band %d px (model %.2f px)\n", left, band, expected);
+  EXPECT_NEAR(band, expected, 2.0);
+  // On the right of the occluder only the correlation-window edge band (1 px) is lost.
+  int right_band = 0;
+  for (int u = right + 1; u < 640 && f.depth_mm[row + u] == 0; ++u) ++right_band;
+  EXPECT_LE(right_band, s.depth.edge_band_px);
+  EXPECT_GE(right_band, 1);
+  // The occluder itself keeps its depth.
+  EXPECT_NEAR(f.depth_mm[row + (left + right) / 2], 400, 6);
+}
+
+TEST(CameraDepth, DarkAndSpecularSurfacesLoseDepth) {
+  CameraSettings s;
+  s.depth.stereo_occlusion = false;  // isolate the surface effects
+  RgbdCamera cam(s, sharedContext());
+  Rng rng(4);
+  RenderScene dark = frontLitScene();
+  dark.meshes.push_back(square(1, 0.6, 2.0, 0.02f));
+  const CameraFrameMsg fd = cam.capture(dark, 0, rng);
+  EXPECT_EQ(std::count(fd.depth_mm.begin(), fd.depth_mm.end(), 0), 640 * 480);
+
+  RenderScene shiny = frontLitScene();
+  shiny.meshes.push_back(square(2, 0.6, 2.0, 0.5f));
+  shiny.meshes[0].specular = 0.9f;
+  const CameraFrameMsg fs = cam.capture(shiny, 0, rng);
+  // Facing the camera, the centre is within 12 deg of the mirror direction: saturated, no depth.
+  int centre_valid = 0;
+  for (int v = 230; v < 250; ++v)
+    for (int u = 310; u < 330; ++u) centre_valid += fs.depth_mm[static_cast<std::size_t>(v) * 640 + u] != 0;
+  EXPECT_EQ(centre_valid, 0);
+  // A matte plane in the same place keeps every pixel.
+  RenderScene matte = frontLitScene();
+  matte.meshes.push_back(square(3, 0.6, 2.0, 0.5f));
+  const CameraFrameMsg fm = cam.capture(matte, 0, rng);
+  EXPECT_EQ(std::count(fm.depth_mm.begin(), fm.depth_mm.end(), 0), 0);
+}
+
+TEST(CameraDepth, RangeLimitsInvalidate) {
+  CameraSettings s;
+  s.depth.stereo_occlusion = false;
+  s.depth.max_range_m = 2.0;
+  RgbdCamera cam(s, sharedContext());
+  Rng rng(5);
+  EXPECT_NEAR(minRange_m(s), 337.2 * 0.05 / 126, 0.01);
+  for (double z : {0.1, 3.0}) {
+    RenderScene scene = frontLitScene();
+    scene.meshes.push_back(square(1, z, 10.0, 0.5f));
+    const CameraFrameMsg f = cam.capture(scene, 0, rng);
+    EXPECT_EQ(std::count(f.depth_mm.begin(), f.depth_mm.end(), 0), 640 * 480) << "plane at " << z << " m";
+  }
+}
+
+TEST(CameraNoise, SameSeedSameImagesDifferentSeedDifferentNoise) {
+  CameraSettings s;
+  RgbdCamera cam(s, sharedContext());
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 0.7, 2.0, 0.5f));
+  scene.meshes.push_back(uvSphere(2, 0.1, {0.05, 0, 0.5}, 32, 64));
+  Rng a(42), b(42), c(43);
+  const CameraFrameMsg fa = cam.capture(scene, 0, a), fb = cam.capture(scene, 0, b), fc = cam.capture(scene, 0, c);
+  EXPECT_EQ(fa.rgb, fb.rgb);
+  EXPECT_EQ(fa.depth_mm, fb.depth_mm);
+  std::size_t rgb_diff = 0, depth_diff = 0;
+  for (std::size_t i = 0; i < fa.rgb.size(); ++i) rgb_diff += fa.rgb[i] != fc.rgb[i];
+  for (std::size_t i = 0; i < fa.depth_mm.size(); ++i) depth_diff += fa.depth_mm[i] != fc.depth_mm[i];
+  EXPECT_GT(rgb_diff, fa.rgb.size() / 4);
+  EXPECT_GT(depth_diff, fa.depth_mm.size() / 4);
+  // The next frame from the same stream is new noise, not a replay.
+  const CameraFrameMsg fa2 = cam.capture(scene, 0, a);
+  EXPECT_NE(fa.depth_mm, fa2.depth_mm);
+}

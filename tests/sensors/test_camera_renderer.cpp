@@ -1,0 +1,176 @@
+// The camera's renderer: headless start-up, pinhole geometry, the mesh cache, the portable depth
+// read, and the YAML settings.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+#include "core/config.h"
+#include "core/error.h"
+#include "sensors/camera_config.h"
+#include "sensors/rgbd_camera.h"
+#include "camera_test_scenes.h"
+
+using namespace twin;
+using namespace twin::sensors;
+using namespace twin::sensors::test;
+
+TEST(CameraRenderer, StartsHeadlessWithoutADisplay) {
+  unsetenv("DISPLAY");
+  unsetenv("WAYLAND_DISPLAY");
+  auto ctx = EglContext::create();
+  ASSERT_NE(ctx, nullptr);
+  EXPECT_FALSE(ctx->glRenderer().empty());
+  EXPECT_TRUE(ctx->platform() == "surfaceless" || ctx->platform() == "device");
+  std::printf("EGL platform %s, GL_RENDERER %s, GL_VERSION %s\n", ctx->platform().c_str(), ctx->glRenderer().c_str(),
+              ctx->glVersion().c_str());
+  MeshRenderer r(ctx);
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 1.0, 2.0, 0.5f));
+  RenderCamera cam;
+  cam.intrinsics = d435iIntrinsics(64, 48);
+  RenderOutput out;
+  r.render(scene, cam, {}, out);
+  ASSERT_EQ(out.depth_m.size(), 64u * 48u);
+  EXPECT_NEAR(out.depth_m[24 * 64 + 32], 1.0f, 1e-5f);
+}
+
+TEST(CameraRenderer, UnknownPlatformIsAClearError) {
+  EglContextOptions opt;
+  opt.platform = "x11";
+  try {
+    EglContext::create(opt);
+    FAIL() << "expected an EglError";
+  } catch (const EglError& e) {
+    EXPECT_NE(std::string(e.what()).find("auto, device or surfaceless"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CameraRenderer, SphereProjectsAsThePinholeModelPredicts) {
+  MeshRenderer r(sharedContext());
+  RenderCamera cam;
+  cam.intrinsics = d435iIntrinsics(640, 480);
+  const CameraIntrinsics& K = cam.intrinsics;
+  const double R = 0.1;
+  for (const Eigen::Vector3d& c : {Eigen::Vector3d(0, 0, 1.0), Eigen::Vector3d(0.3, -0.2, 1.2)}) {
+    RenderScene scene = frontLitScene();
+    scene.meshes.push_back(uvSphere(7, R, c));
+    RenderOutput out;
+    r.render(scene, cam, {}, out);
+    // Rendered silhouette vs the exact one: a pixel is inside when its centre's ray meets the sphere.
+    double n_img = 0, su_img = 0, sv_img = 0, n_ref = 0, su_ref = 0, sv_ref = 0;
+    for (int v = 0; v < K.height_px; ++v)
+      for (int u = 0; u < K.width_px; ++u) {
+        if (out.depth_m[static_cast<std::size_t>(v) * K.width_px + u] > 0) {
+          n_img += 1;
+          su_img += u;
+          sv_img += v;
+        }
+        const Eigen::Vector3d ray = Eigen::Vector3d((u - K.cx) / K.fx, (v - K.cy) / K.fy, 1).normalized();
+        const double tc = ray.dot(c);
+        if ((c - tc * ray).squaredNorm() <= R * R) {
+          n_ref += 1;
+          su_ref += u;
+          sv_ref += v;
+        }
+      }
+    ASSERT_GT(n_img, 100);
+    std::printf("sphere at (%.2f %.2f %.2f): centre (%.3f, %.3f) vs (%.3f, %.3f), radius %.3f vs %.3f px\n", c.x(), c.y(),
+                c.z(), su_img / n_img, sv_img / n_img, su_ref / n_ref, sv_ref / n_ref, std::sqrt(n_img / M_PI),
+                std::sqrt(n_ref / M_PI));
+    EXPECT_NEAR(su_img / n_img, su_ref / n_ref, 1.0) << "centre u, sphere at " << c.transpose();
+    EXPECT_NEAR(sv_img / n_img, sv_ref / n_ref, 1.0) << "centre v, sphere at " << c.transpose();
+    EXPECT_NEAR(std::sqrt(n_img / M_PI), std::sqrt(n_ref / M_PI), 1.0) << "radius, sphere at " << c.transpose();
+    // Pinhole projection of the centre (exact for the on-axis sphere, whose image is a circle).
+    if (c.x() == 0 && c.y() == 0) {
+      const double r_px = K.fx * R / std::sqrt(c.z() * c.z() - R * R);
+      EXPECT_NEAR(std::sqrt(n_img / M_PI), r_px, 1.0);
+      EXPECT_NEAR(su_img / n_img, K.cx, 1.0);
+      EXPECT_NEAR(sv_img / n_img, K.cy, 1.0);
+      // Depth at the centre is z along the optical axis to the near pole: Z - R.
+      EXPECT_NEAR(out.depth_m[240 * 640 + 320], c.z() - R, 1e-3);
+    }
+  }
+}
+
+TEST(CameraRenderer, StaticMeshesAreCachedAndDynamicOnesReuploaded) {
+  MeshRenderer r(sharedContext());
+  RenderCamera cam;
+  cam.intrinsics = d435iIntrinsics(160, 120);
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 2.0, 5.0, 0.5f));
+  scene.meshes.push_back(square(2, 1.0, 0.1f, 0.5f));
+  scene.meshes[1].dynamic = true;
+  RenderOutput out;
+  r.render(scene, cam, {}, out);
+  EXPECT_EQ(r.cachedMeshCount(), 2u);
+  r.render(scene, cam, {}, out);
+  // Only the dynamic square's 4 positions (48 bytes) travel on the second frame.
+  EXPECT_EQ(r.lastTimings().uploaded_bytes, 4 * sizeof(Eigen::Vector3f));
+  // Moving the dynamic mesh's vertices (not its pose) must show up in the image.
+  for (auto& p : scene.meshes[1].positions_M) p.z() -= 0.5f;
+  r.render(scene, cam, {}, out);
+  EXPECT_NEAR(out.depth_m[60 * 160 + 80], 0.5f, 1e-5f);
+  scene.meshes.push_back(scene.meshes[0]);
+  EXPECT_THROW(r.render(scene, cam, {}, out), InvariantError);  // duplicate id
+}
+
+// The depth target is read as RED/FLOAT where the driver offers it and as RGBA/FLOAT (the read
+// every OpenGL ES driver must accept) where it does not: both reads must give the same images, bit
+// for bit, on a scene with several depths and the background.
+TEST(CameraRenderer, PortableDepthReadGivesTheSameImages) {
+  MeshRenderer fast(sharedContext());
+  MeshRenderer portable(sharedContext(), DepthReadFormat::kRgbaFloat);
+  RenderCamera cam;
+  cam.intrinsics = d435iIntrinsics(160, 120);
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 2.0, 0.8, 0.5f));
+  scene.meshes.push_back(uvSphere(2, 0.15, Eigen::Vector3d(0.1, 0.05, 1.0), 24, 48));
+  RenderOutput a, b;
+  fast.render(scene, cam, {}, a);
+  portable.render(scene, cam, {}, b);
+  EXPECT_TRUE(portable.readsDepthAsRgba());
+  std::printf("this driver's depth read: %s\n", fast.readsDepthAsRgba() ? "RGBA/FLOAT" : "RED/FLOAT");
+  ASSERT_EQ(a.depth_m.size(), b.depth_m.size());
+  EXPECT_EQ(std::memcmp(a.depth_m.data(), b.depth_m.data(), a.depth_m.size() * sizeof(float)), 0);
+  EXPECT_EQ(a.rgba, b.rgba);
+  EXPECT_EQ(a.material, b.material);
+  // The scene has hits at several depths and background pixels, so the comparison says something.
+  const auto hits = std::count_if(a.depth_m.begin(), a.depth_m.end(), [](float z) { return z > 0; });
+  EXPECT_GT(hits, 1000);
+  EXPECT_LT(hits, static_cast<long>(a.depth_m.size()));
+}
+
+TEST(CameraConfig, LoadsSettingsAndRejectsMistakes) {
+  const ConfigNode ok = ConfigNode::loadString(R"(
+preset: d435i_848x480
+position_m: [0.5, 0, 0.5]
+look_at_m: [0, 0, 0]
+depth: {subpixel: 0.05, max_range_m: 3}
+rgb: {light_scale: 0.4, illuminant_K: 4000}
+)", "camera.yaml");
+  const CameraSettings s = loadCameraSettings(ok);
+  EXPECT_EQ(s.intrinsics.width_px, 848);
+  EXPECT_NEAR(s.intrinsics.fx, 0.5 * 848 / std::tan(43.5 * M_PI / 180), 1e-9);
+  EXPECT_DOUBLE_EQ(s.depth.subpixel, 0.05);
+  EXPECT_DOUBLE_EQ(s.rgb.light_scale, 0.4);
+  EXPECT_NEAR((s.X_WC.linear().col(2) - Eigen::Vector3d(-1, 0, -1).normalized()).norm(), 0, 1e-12);
+
+  auto expectError = [](const std::string& yaml, const std::string& needle) {
+    try {
+      loadCameraSettings(ConfigNode::loadString(yaml, "camera.yaml"));
+      ADD_FAILURE() << "no error for: " << yaml;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("camera.yaml"), std::string::npos) << e.what();
+    }
+  };
+  expectError("rgb: {light_scale: 3}", "rgb.light_scale");
+  expectError("rgb: {light_scale: 3}", "[0.2, 2]");
+  expectError("depth: {subpixle: 0.1}", "unknown key");
+  expectError("preset: d435i_1280x720", "d435i_640x480");
+  expectError("position_m: [0, 0, 1]", "look_at_m");
+  expectError("resolution: [640.5, 480]", "whole numbers");
+}

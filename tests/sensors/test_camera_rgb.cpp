@@ -1,0 +1,170 @@
+// The emulated camera's colour image: light level, the shading variants' radiance, the sRGB
+// encoding, the sensor noise model and the illuminant's white balance.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "sensors/rgbd_camera.h"
+#include "camera_test_scenes.h"
+
+using namespace twin;
+using namespace twin::sensors;
+using namespace twin::sensors::test;
+
+TEST(CameraRgb, HalfTheLightGivesHalfTheLinearSignal) {
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 0.6, 2.0, 0.5f));
+  CameraSettings s;
+  RgbdCamera full(s, sharedContext());
+  s.rgb.light_scale = 0.5;
+  RgbdCamera half(s, sharedContext());
+  Rng rng(6);
+  const double m_full = meanLinearRgb(full.capture(scene, 0, rng).rgb);
+  const double m_half = meanLinearRgb(half.capture(scene, 0, rng).rgb);
+  // Linear radiance 0.575 at full light (not saturated); encoded means differ by 0.5^(1/2.2).
+  std::printf("mean linear RGB: full light %.4f, half light %.4f, ratio %.4f\n", m_full, m_half, m_half / m_full);
+  EXPECT_NEAR(m_full, 0.575, 0.03);
+  EXPECT_NEAR(m_half / m_full, 0.5, 0.05);
+}
+
+// The fragment shader is generated per variant (light count and kinds, matte or specular). Each
+// variant must give the Blinn-Phong radiance of docs/sensors.md: here at the centre of a square
+// facing the camera, computed on the CPU, for a directional light alone, with a point light added
+// and with all four lights the renderer takes (the most flat varyings the shaders pass), on a
+// matte and on a glossy surface.
+TEST(CameraRgb, EveryShadingVariantGivesTheDocumentedRadiance) {
+  MeshRenderer r(sharedContext());
+  RenderCamera cam;
+  cam.intrinsics = d435iIntrinsics(64, 48);
+  ImagingParams imaging;
+  imaging.glare = 0.3f;
+  Light key;  // travels along +z, away from the camera: n.l = n.h = 1 at the centre
+  key.vector_W = Eigen::Vector3d(0, 0, 1);
+  key.intensity = 0.4f;
+  Light lamp;
+  lamp.kind = Light::Kind::Point;
+  lamp.vector_W = Eigen::Vector3d(0.3, 0, 0);
+  lamp.intensity = 0.1f;
+  Light fill;  // from above and behind the camera, off the axis
+  fill.vector_W = Eigen::Vector3d(0, 0.6, 0.8);
+  fill.intensity = 0.15f;
+  Light lamp2 = lamp;
+  lamp2.vector_W = Eigen::Vector3d(-0.2, 0.1, 0.1);
+  lamp2.intensity = 0.05f;
+  const std::vector<Light> all_lights = {key, lamp, fill, lamp2};
+  ASSERT_EQ(all_lights.size(), static_cast<std::size_t>(MeshRenderer::kMaxLights));
+  const double z = 0.6, albedo = 0.5, ambient = 0.15, shininess = 32;
+  // Blinn-Phong at the centre point p = (0, 0, z), normal and view direction (0, 0, -1).
+  auto expected = [&](std::size_t num_lights, double specular) {
+    const Eigen::Vector3d n(0, 0, -1), v(0, 0, -1), p(0, 0, z);
+    double radiance = ambient * albedo;
+    for (std::size_t i = 0; i < num_lights; ++i) {
+      const Light& L = all_lights[i];
+      Eigen::Vector3d l;
+      double e = L.intensity;
+      if (L.kind == Light::Kind::Point) {
+        const Eigen::Vector3d d = L.vector_W - p;
+        l = d.normalized();
+        e /= d.squaredNorm();
+      } else {
+        l = -L.vector_W.normalized();
+      }
+      const double ndh = std::max(0.0, n.dot((l + v).normalized()));
+      const double broad = std::pow(ndh, shininess / 16);
+      const double lobe = std::pow(broad, 16) + imaging.glare * broad;
+      radiance += e * std::max(0.0, n.dot(l)) * (albedo * (1 - specular) + specular * lobe);
+    }
+    return radiance;
+  };
+  for (std::size_t num_lights : {1, 2, 4})
+    for (double specular : {0.0, 0.3}) {
+      RenderScene scene;
+      scene.ambient = Eigen::Vector3f::Constant(static_cast<float>(ambient));
+      scene.lights.assign(all_lights.begin(), all_lights.begin() + static_cast<long>(num_lights));
+      RenderMesh m = square(1, z, 1.0, static_cast<float>(albedo));
+      m.specular = static_cast<float>(specular);
+      m.shininess = static_cast<float>(shininess);
+      scene.meshes.push_back(m);
+      RenderOutput out;
+      r.render(scene, cam, imaging, out);
+      const std::size_t centre = 4 * (24 * 64 + 32);
+      const double got = decodeSrgb(out.rgba[centre] / 255.0);
+      // One 8-bit level near 0.4 is about 0.0035 in linear units; the sRGB fit adds up to 0.083 level.
+      EXPECT_NEAR(got, expected(num_lights, specular), 0.006) << num_lights << " lights, specular " << specular;
+      std::printf("%zu lights, specular %.1f: rendered %.4f, Blinn-Phong %.4f\n", num_lights, specular, got,
+                  expected(num_lights, specular));
+    }
+}
+
+// The shader encodes sRGB with a polynomial fit (docs/sensors.md, "Shading") whose error is 0.083
+// of one 8-bit level. Lit by ambient alone, a white square must then round to the exact sRGB code:
+// for every code n, linear levels that encode to n + 0.35 and n + 0.65 must give n and n + 1 (a fit
+// off by more than 0.15 level somewhere fails), over the whole range, including the linear
+// segment below linear 0.0031308.
+TEST(CameraRgb, ColourIsEncodedWithTheSrgbCurve) {
+  MeshRenderer r(sharedContext());
+  RenderCamera cam;
+  cam.intrinsics = d435iIntrinsics(64, 48);
+  int wrong = 0;
+  for (int n = 0; n < 255; ++n)
+    for (double offset : {0.35, 0.65}) {
+      const double level = n + offset;  // the exact encoded value, in 8-bit levels
+      RenderScene scene;
+      scene.ambient = Eigen::Vector3f::Constant(static_cast<float>(decodeSrgb(level / 255.0)));
+      scene.meshes.push_back(square(1, 0.6, 1.0, 1.0f));
+      RenderOutput out;
+      r.render(scene, cam, ImagingParams{}, out);
+      const int got = out.rgba[4 * (24 * 64 + 32)];
+      const int want = offset < 0.5 ? n : n + 1;
+      if (got != want) ++wrong;
+      EXPECT_EQ(got, want) << "exact level " << level;
+    }
+  std::printf("sRGB encoding: %d of 510 codes off the exact rounding\n", wrong);
+}
+
+TEST(CameraRgb, SensorNoiseFollowsReadPlusShotModel) {
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 0.6, 2.0, 0.5f));
+  CameraSettings s;
+  RgbdCamera cam(s, sharedContext());
+  Rng rng(8);
+  const CameraFrameMsg f = cam.capture(scene, 0, rng);
+  double n = 0, sum = 0, sum2 = 0;
+  for (std::size_t i = 0; i < f.rgb.size(); i += 3) {
+    n += 1;
+    sum += f.rgb[i];
+    sum2 += static_cast<double>(f.rgb[i]) * f.rgb[i];
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  // Linear level L = 0.575: sigma = sqrt(0.002^2 + 0.0004 L) = 0.0153, times the sRGB slope
+  // 1.055/2.4 L^(-7/12) = 0.61, times 255: 2.37 levels.
+  const double L = 0.575;
+  const double expected = std::sqrt(4e-6 + 4e-4 * L) * (1.055 / 2.4) * std::pow(L, -7.0 / 12.0) * 255.0;
+  std::printf("RGB noise on the grey plane: sd %.3f levels (model %.3f)\n", sd, expected);
+  EXPECT_NEAR(sd, expected, 0.3 * expected);
+  s.rgb.enabled = false;
+  RgbdCamera clean(s, sharedContext());
+  const CameraFrameMsg g = clean.capture(scene, 0, rng);
+  EXPECT_EQ(std::count(g.rgb.begin(), g.rgb.end(), g.rgb[0]), static_cast<long>(g.rgb.size()));
+}
+
+TEST(CameraRgb, WarmIlluminantAgainstDaylightBalanceTintsRed) {
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 0.6, 2.0, 0.5f));
+  CameraSettings s;
+  s.rgb.illuminant_K = 3000;
+  RgbdCamera warm(s, sharedContext());
+  Rng rng(7);
+  const CameraFrameMsg f = warm.capture(scene, 0, rng);
+  double r = 0, b = 0;
+  for (std::size_t i = 0; i < f.rgb.size(); i += 3) {
+    r += f.rgb[i];
+    b += f.rgb[i + 2];
+  }
+  std::printf("3000 K light, 6500 K balance: R/B = %.3f\n", r / b);
+  EXPECT_GT(r / b, 1.5);
+  const Eigen::Vector3f neutral = blackbodyRgb(6500);
+  EXPECT_NEAR(neutral.x(), 1.0f, 0.05f);
+  EXPECT_NEAR(neutral.z(), 1.0f, 0.05f);
+}
