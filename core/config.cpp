@@ -1,7 +1,9 @@
 #include "core/config.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "core/error.h"
@@ -25,10 +27,14 @@ std::string rangeText(double lo, double hi) {
 }  // namespace
 
 ConfigNode ConfigNode::loadFile(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw InputError(path, "", "is a folder; expected a YAML file");
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open file");
   try {
-    return ConfigNode(YAML::LoadFile(path), path, "");
+    YAML::Node root = YAML::LoadFile(path);
+    // An empty file would run on built-in defaults alone, which is never what was meant.
+    if (root.IsNull()) throw InputError(path, "", "holds no settings (empty, or comments only); expected a map of settings");
+    return ConfigNode(root, path, "");
   } catch (const YAML::Exception& e) {
     throw InputError(path, "", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
@@ -174,8 +180,14 @@ std::vector<double> ConfigNode::vector(const std::string& key, std::size_t lengt
 
 void ConfigNode::allowOnly(std::initializer_list<const char*> allowed) const {
   if (!node_.IsMap()) return;
+  std::set<std::string> seen;
   for (const auto& kv : node_) {
     const std::string key = kv.first.as<std::string>();
+    // YAML forbids a key twice in one map, but yaml-cpp keeps both and reads the first: a user
+    // who edits a value further down would silently get the old one.
+    if (!seen.insert(key).second)
+      throw InputError(file_, fieldPath(key), "is given twice in the same map (line " + std::to_string(kv.first.Mark().line + 1) +
+                                                  " repeats it); keep one");
     bool ok = false;
     std::string list;
     for (const char* a : allowed) {

@@ -10,9 +10,10 @@ namespace twin {
 class InputError : public std::runtime_error {
  public:
   InputError(const std::string& file, const std::string& field, const std::string& problem)
-      : std::runtime_error(format(file, field, problem)), file_(file), field_(field) {}
+      : std::runtime_error(format(file, field, problem)), file_(file), field_(field), problem_(problem) {}
   const std::string& file() const { return file_; }
   const std::string& field() const { return field_; }
+  const std::string& problem() const { return problem_; }
 
  private:
   static std::string format(const std::string& file, const std::string& field, const std::string& problem) {
@@ -22,6 +23,7 @@ class InputError : public std::runtime_error {
   }
   std::string file_;
   std::string field_;
+  std::string problem_;
 };
 
 /// A broken internal invariant (a bug, not a user mistake).

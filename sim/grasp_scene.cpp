@@ -132,7 +132,12 @@ GraspScene::GraspScene(const Scenario& scenario)
   X_WO_start_.linear() = Eigen::AngleAxisd(resolved_.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   X_WO_start_.translation() = Eigen::Vector3d(resolved_.position_xy_m.x(), resolved_.position_xy_m.y(),
                                               -lo.z() + settings.soft_margin_m + settings.rigid_margin_m);
-  object_ = &world_->addSoftBody(mesh, resolved_.material, X_WO_start_);
+  try {
+    object_ = &world_->addSoftBody(mesh, resolved_.material, X_WO_start_);
+  } catch (const InputError& e) {
+    if (!e.file().empty()) throw;
+    throw InputError(scenario.source_file, e.field(), e.problem());  // the world does not know the file
+  }
   // Grasp frame: fingers close along its y axis, across the object's narrower horizontal side.
   X_WG_ = X_WO_start_;
   const Eigen::Vector3d extent = hi - lo;

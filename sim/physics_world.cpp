@@ -1,5 +1,8 @@
 #include "sim/physics_world.h"
 
+#include <iomanip>
+#include <sstream>
+
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
@@ -165,12 +168,14 @@ btRigidBody* PhysicsWorld::addDynamicBox(const Eigen::Vector3d& half_extents_m, 
 SoftBody& PhysicsWorld::addSoftBody(const TetMesh& mesh, const SoftMaterial& material, const Eigen::Isometry3d& X_WO) {
   const int needed = requiredSubsteps(mesh, material, settings_.step_us);
   if (needed > settings_.substeps)
-    throw InputError("", "physics.substeps",
-                     "a soft body with E = " + std::to_string(material.youngs_modulus_Pa) + " Pa and shortest edge " +
-                         std::to_string(shortestEdge(mesh) * 1e3) + " mm is unstable at a solver step of " +
-                         std::to_string(solverStepSeconds() * 1e6) + " us; it needs at least " +
-                         std::to_string(needed) + " substeps per " + std::to_string(settings_.step_us) +
-                         " us step (or a coarser mesh)");
+  {
+    std::ostringstream m;
+    m << std::setprecision(3) << "a soft body with E = " << material.youngs_modulus_Pa << " Pa and shortest edge "
+      << shortestEdge(mesh) * 1e3 << " mm is unstable at a solver step of " << solverStepSeconds() * 1e6
+      << " us; it needs at least " << needed << " substeps per " << settings_.step_us
+      << " us step (set physics.substeps: auto, or use a coarser mesh)";
+    throw InputError("", "physics.substeps", m.str());
+  }
   soft_bodies_.push_back(std::make_unique<SoftBody>(*world_, mesh, material, X_WO, settings_));
   return *soft_bodies_.back();
 }

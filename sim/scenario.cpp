@@ -145,6 +145,16 @@ Scenario parseScenario(const ConfigNode& root) {
   if (auto out = root.optionalMap("output")) {
     out->allowOnly({"trace_rate_hz"});
     s.trace_rate_hz = out->numberIn("trace_rate_hz", s.trace_rate_hz, 1.0, 2000.0);
+    // A row is written at the physics step that lands on the trace period: a period that is not a
+    // whole number of steps would only meet a step every least common multiple of the two.
+    const double period_steps = 1e6 / s.trace_rate_hz / static_cast<double>(s.physics.step_us);
+    if (std::abs(period_steps - std::round(period_steps)) > 1e-9 || std::round(period_steps) < 1) {
+      std::string examples;
+      for (int hz : {2000, 1000, 500, 250, 200, 100, 50, 10})
+        if (1000000 % hz == 0 && (1000000 / hz) % s.physics.step_us == 0) examples += (examples.empty() ? "" : ", ") + std::to_string(hz);
+      out->fail("trace_rate_hz", "its period must be a whole number of physics steps of " + std::to_string(s.physics.step_us) +
+                                     " us (physics.rate_hz), e.g. " + examples);
+    }
   }
   return s;
 }

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "core/config.h"
 #include "core/error.h"
 
@@ -49,5 +52,49 @@ TEST(Config, MissingFileAndSyntaxErrorNameTheFile) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos);
+  }
+}
+
+namespace {
+std::string loadFileError(const std::string& path) {
+  try {
+    ConfigNode::loadFile(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+// A folder, an empty file and a file of comments only are refused by name, not run on defaults.
+TEST(Config, FolderAndEmptyFileAreRefusedWithTheirName) {
+  const std::string dir = ::testing::TempDir() + "twin_config_test";
+  std::filesystem::create_directories(dir);
+  std::string m = loadFileError(dir);
+  EXPECT_NE(m.find(dir), std::string::npos) << m;
+  EXPECT_NE(m.find("is a folder"), std::string::npos) << m;
+  for (const char* text : {"", "# only a comment\n"}) {
+    const std::string path = dir + "/empty.yaml";
+    std::ofstream(path) << text;
+    m = loadFileError(path);
+    EXPECT_NE(m.find(path), std::string::npos) << m;
+    EXPECT_NE(m.find("holds no settings"), std::string::npos) << m;
+  }
+  std::ofstream(dir + "/ok.yaml") << "a: 1\n";
+  EXPECT_EQ(loadFileError(dir + "/ok.yaml"), "");
+}
+
+// YAML forbids a key twice in one map; yaml-cpp would keep both and read the first.
+TEST(Config, KeyGivenTwiceIsAnError) {
+  auto c = ConfigNode::loadString("grasp:\n  hold_s: 2.0\n  lift_s: 1\n  hold_s: 3.0\n", "scn.yaml");
+  try {
+    c.map("grasp").allowOnly({"hold_s", "lift_s"});
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("scn.yaml"), std::string::npos) << m;
+    EXPECT_NE(m.find("grasp.hold_s"), std::string::npos) << m;
+    EXPECT_NE(m.find("given twice"), std::string::npos) << m;
+    EXPECT_NE(m.find("line 4"), std::string::npos) << m;
   }
 }

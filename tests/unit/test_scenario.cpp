@@ -44,6 +44,15 @@ TEST(Scenario, BadInputNamesFileFieldAndExpectation) {
   EXPECT_NE(m.find("grasp.grasp_force_N"), std::string::npos) << m;
   m = errorOf("physics:\n  substeps: 0\n");
   EXPECT_NE(m.find("physics.substeps"), std::string::npos) << m;
+  // A trace period that is not a whole number of physics steps would meet a step only every least
+  // common multiple of the two (300 Hz at 2 kHz: one row in 1.67 s); so would one shorter than a step.
+  m = errorOf("output:\n  trace_rate_hz: 300\n");
+  EXPECT_NE(m.find("output.trace_rate_hz"), std::string::npos) << m;
+  EXPECT_NE(m.find("whole number of physics steps of 500 us"), std::string::npos) << m;
+  m = errorOf("physics:\n  rate_hz: 1000\noutput:\n  trace_rate_hz: 2000\n");
+  EXPECT_NE(m.find("output.trace_rate_hz"), std::string::npos) << m;
+  EXPECT_NE(m.find("e.g. 1000, 500"), std::string::npos) << m;
+  EXPECT_EQ(errorOf("output:\n  trace_rate_hz: 250\n"), "");
 }
 
 TEST(Scenario, ShippedScenariosLoad) {
@@ -64,4 +73,20 @@ TEST(Scenario, DamageLikeBorrowsACategorysRuleAndIsChecked) {
   EXPECT_NE(m.find("object.damage_like"), std::string::npos) << m;
   m = errorOf("object:\n  category: tomato\n  damage_like: foam_ball\n");
   EXPECT_NE(m.find("object.damage_like"), std::string::npos) << m;
+}
+
+// The stable-step check runs when the world takes the body, which does not know the file: the
+// scene must still name the scenario file, and print numbers a user can read.
+TEST(Scenario, UnstableSubstepsNameTheScenarioFile) {
+  const Scenario s = parseScenario(
+      ConfigNode::loadString("physics:\n  substeps: 1\nobject:\n  material:\n    youngs_modulus_Pa: 1.0e10\n", "scn.yaml"));
+  try {
+    GraspScene scene(s);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("scn.yaml: field 'physics.substeps'"), std::string::npos) << m;
+    EXPECT_NE(m.find("E = 1e+10 Pa"), std::string::npos) << m;
+    EXPECT_NE(m.find("substeps: auto"), std::string::npos) << m;
+  }
 }
