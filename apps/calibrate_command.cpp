@@ -14,6 +14,7 @@
 #include <optional>
 #include <sstream>
 
+#include "apps/cli_checks.h"
 #include "calibration/calibration_model_io.h"
 #include "calibration/calibration_pipeline.h"
 #include "calibration/catalog_overlay.h"
@@ -323,7 +324,7 @@ void addCalibrateCommand(CLI::App& app) {
                 "Skip the twin mapping (one Bullet squeeze per category): the overlay's twin values are then null "
                 "and the twin refuses to load it");
   fit->add_option("--trials", args->extra_trials, "Extra labelled trials (twin-trial-v1 or rig-export-v1 files)");
-  fit->add_option("--node-step", args->node_step_N, "Spacing of the until-force nodes, N")->check(CLI::PositiveNumber);
+  fit->add_option("--node-step", args->node_step_N, "Spacing of the until-force nodes, N")->check(twin::cli::positiveNumber());
   fit->callback([args] { guarded([&] { runFit(*args); }); });
 
   CLI::App* predict = cal_cmd->add_subcommand(
@@ -333,7 +334,7 @@ void addCalibrateCommand(CLI::App& app) {
   predict->add_option("--category", args->category, "Object category in the model, e.g. kiwi")->required();
   predict->add_option("--until-force", args->until_force_N, "Use only samples before the force first exceeds this, N")
       ->required()
-      ->check(CLI::PositiveNumber);
+      ->check(twin::cli::positiveNumber());
   predict->add_option("files", args->files, "Trial files (fruit-squeeze, twin-trial-v1 or rig-export-v1)")->required();
   predict->callback([args] { guarded([&] { runPredict(*args); }); });
 
@@ -353,7 +354,7 @@ void addCalibrateCommand(CLI::App& app) {
 
   CLI::App* bench = cal_cmd->add_subcommand("bench", "Time loading and fitting all trials (target: fit < 5 s)");
   bench->add_option("--data", args->data_dir, data_help);
-  bench->add_option("--repeat", args->repeat, "Number of timed fits")->check(CLI::PositiveNumber);
+  bench->add_option("--repeat", args->repeat, "Number of timed fits")->check(twin::cli::positiveNumber());
   bench->callback([args] { guarded([&] { runBench(*args); }); });
 
   CLI::App* replay = cal_cmd->add_subcommand(
@@ -363,7 +364,7 @@ void addCalibrateCommand(CLI::App& app) {
   replay->add_option("--model", args->model, "Model file from `twin calibrate fit`: take each fruit's geometry from it");
   replay->add_option("--fruit", args->fruits, "Categories to replay, e.g. kiwi,mango (default: all)");
   replay->add_option("--trials", args->max_trials, "Replay the first N trials of each fruit in trials.csv order (default: all)")
-      ->check(CLI::PositiveNumber);
+      ->check(twin::cli::positiveNumber());
   replay->add_option("--modulus", args->modulus,
                      "twin: E fitted against the twin's own contact law (default); hertz: the Hertz-mapped E of the catalog")
       ->check(CLI::IsMember({"twin", "hertz"}));
@@ -373,19 +374,19 @@ void addCalibrateCommand(CLI::App& app) {
   CLI::App* check = cal_cmd->add_subcommand(
       "squeeze-check", "One Bullet squeeze of a sphere between two flat pads against Hertz (defaults: the set-up "
                        "the replay and the twin recovery test use)");
-  check->add_option("--radius-mm", args->radius_mm, "Sphere radius, mm")->check(CLI::PositiveNumber);
-  check->add_option("--modulus-Pa", args->youngs_Pa, "Young's modulus, Pa")->check(CLI::PositiveNumber);
+  check->add_option("--radius-mm", args->radius_mm, "Sphere radius, mm")->check(twin::cli::positiveNumber());
+  check->add_option("--modulus-Pa", args->youngs_Pa, "Young's modulus, Pa")->check(twin::cli::positiveNumber());
   check->add_option("--poisson", args->poisson, "Poisson ratio")->check(CLI::Range(0.0, 0.49));
   check->add_option("--closure-mm", args->closure_mm, "Closure at the end of the ramp (both contacts), mm")
-      ->check(CLI::PositiveNumber);
-  check->add_option("--cells", args->cells, "Cells across the underlying cube-sphere (even)")->check(CLI::PositiveNumber);
+      ->check(twin::cli::positiveNumber());
+  check->add_option("--cells", args->cells, "Cells across the underlying cube-sphere (even)")->check(twin::cli::positiveNumber());
   check->add_option("--polar-grading", args->polar_grading, "Surface spacing at the poles relative to uniform, (0, 1]");
   check->add_option("--depth-grading", args->depth_grading, "Thinning of the surface layer at the poles, [0, 1)");
   check->add_flag("--full", args->full_sphere, "Simulate the full sphere instead of the hemisphere on its mirror plane");
-  check->add_option("--pad-friction", args->pad_friction, "Pad friction coefficient")->check(CLI::NonNegativeNumber);
+  check->add_option("--pad-friction", args->pad_friction, "Pad friction coefficient")->check(twin::cli::nonNegativeNumber());
   check->add_option("--density", args->density, "Density, kg/m^3 (default: the declared set-up's)")
-      ->check(CLI::PositiveNumber);
-  check->add_option("--rate-mm-s", args->rate_mm_s, "Closing speed, mm/s")->check(CLI::PositiveNumber);
+      ->check(twin::cli::positiveNumber());
+  check->add_option("--rate-mm-s", args->rate_mm_s, "Closing speed, mm/s")->check(twin::cli::positiveNumber());
   check->callback([args] { guarded([&] { runSqueezeCheck(*args); }); });
 }
 

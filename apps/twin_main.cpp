@@ -23,8 +23,13 @@ int main(int argc, char** argv) {
 #endif
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return app.exit(e);  // the exit code a command chose
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);  // usage errors, and the exit codes the commands choose (CLI::RuntimeError)
+    // --help (0), or a usage error: an option's value or a missing argument is bad input, exit 2
+    // as the README's exit codes say, not CLI11's own codes (105, 106, ...).
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
   } catch (const twin::InputError& e) {
     std::cerr << "twin: error: " << e.what() << std::endl;  // bad input a command did not catch itself
     return 2;

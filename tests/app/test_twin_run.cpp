@@ -228,3 +228,27 @@ TEST(TwinRun, DumpWritesEverySensorsImagesAndStreams) {
   EXPECT_EQ(slurp(dir / "d" / "tactile.csv").rfind("capture_s,delivered_s,finger,in_contact", 0), 0u);
   fs::remove_all(dir);
 }
+
+// Usage errors are bad input, exit 2 as the README says (CLI11 alone would give 105, 106, ...), and
+// the message says what was expected; --help is not an error.
+TEST(TwinCommandLine, UsageErrorsExitWithTwoAndSayWhatWasExpected) {
+  std::string out;
+  EXPECT_EQ(runTwin("", &out), 2) << out;
+  EXPECT_NE(out.find("subcommand is required"), std::string::npos) << out;
+  EXPECT_EQ(runTwin("run", &out), 2) << out;
+  EXPECT_NE(out.find("scenario"), std::string::npos) << out;
+  EXPECT_EQ(runTwin("run " + defaultScenario() + " --no-such-option", &out), 2) << out;
+  EXPECT_EQ(runTwin("--help", &out), 0) << out;
+}
+
+// A folder or an empty file given as the scenario is bad input (2), named, not an internal error.
+TEST(TwinRun, FolderOrEmptyFileAsScenarioIsBadInput) {
+  const fs::path dir = freshDir("twin_run_notafile");
+  std::string out;
+  EXPECT_EQ(runTwin("run " + dir.string() + " --out " + (dir / "o").string(), &out), 2) << out;
+  EXPECT_NE(out.find("is a folder"), std::string::npos) << out;
+  std::ofstream(dir / "empty.yaml") << "# nothing set\n";
+  EXPECT_EQ(runTwin("run " + (dir / "empty.yaml").string() + " --out " + (dir / "o").string(), &out), 2) << out;
+  EXPECT_NE(out.find("holds no settings"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "o"));
+}
