@@ -94,8 +94,9 @@ int run(const RunOptions& o) {
     trace_tmp = dir / "trace.csv.tmp";
     std::ofstream trace(trace_tmp);
     if (!trace) throw InputError(trace_tmp.string(), "", "cannot write the trace");
-    std::cerr << "twin run: " << scenario.name << " (seed " << scenario.seed << "), " << scenario.durationSeconds()
-              << " s simulated" << std::endl;
+    std::cerr << "twin run: " << scenario.name << " (seed " << scenario.seed << "), ";
+    if (o.method.empty()) std::cerr << "scripted grasp, " << scenario.durationSeconds() << " s simulated" << std::endl;
+    else std::cerr << o.method << " controller in closed loop, up to " << o.max_duration_s << " s simulated" << std::endl;
     EpisodeSummary s;
     if (!o.method.empty()) {
 #ifdef TWIN_HAVE_CONTROLLER

@@ -35,7 +35,9 @@ std::string EpisodeSummary::toJson() const {
   j.add("max_principal_strain", max_principal_strain).add("min_volume_ratio", min_volume_ratio);
   j.add("mean_grip_force_N", mean_grip_force_N).add("object_nodes", object_nodes).add("substeps", substeps);
   j.add("physics_rate_hz", physics_rate_hz).add("bullet_version", bullet_version);
-  j.add("grasp_force_N", grasp_force_N).add("max_compressive_strain", max_compressive_strain);
+  // The scripted plan's commanded grip force; a controller (--method) chooses its own, in the trace.
+  if (method.empty()) j.add("grasp_force_N", grasp_force_N);
+  j.add("max_compressive_strain", max_compressive_strain);
   j.add("max_von_mises_kPa", max_von_mises_kPa);
   if (damage_evaluated) j.add("damaged", damaged).add("damage_rule", damage_rule).add("damage_margin", damage_margin);
   if (!method.empty()) {

@@ -18,7 +18,7 @@ struct EpisodeSummary {
   double wall_time_s = 0;         ///< not part of the trace: it varies run to run
   double real_time_factor = 0;    ///< sim_time_s / wall_time_s
   double lift_height_m = 0;       ///< rise of the object's centre of mass at the end of the hold
-  double slip_m = 0;              ///< largest motion of the object in the tcp frame during the hold
+  double slip_m = 0;              ///< largest motion of the object in the tcp frame during the hold (NaN: never held)
   double peak_contact_pressure_kPa = 0;
   double mean_contact_pressure_kPa = 0;  ///< pad normal force over contact patch area, averaged over the hold
   double max_indentation_mm = 0;
@@ -31,7 +31,8 @@ struct EpisodeSummary {
   bool damaged = false;
   std::string damage_rule;        ///< "rule:criterion" that fired, or the rule when none did
   double damage_margin = 0;       ///< largest measured value / threshold of the rule's criteria
-  // Closed-loop trials of a grasp controller (empty method: the scripted grasp).
+  // Closed-loop trials of a grasp controller (empty method: the scripted grasp). The errors are
+  // NaN when the trial ended before their window.
   std::string method;
   double pose_error_mm = 0;       ///< RMS tcp position error against the controller's reference, contact to release
   double pose_error_deg = 0;      ///< RMS tcp orientation error, same window

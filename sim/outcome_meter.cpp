@@ -1,6 +1,7 @@
 #include "sim/outcome_meter.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "sim/damage_model.h"
 #include "sim/grasp_scene.h"
@@ -43,7 +44,8 @@ void OutcomeMeter::finish(const GraspPlan& plan, const ResolvedObject& object, E
   sum.max_compressive_strain = acc_.max_compressive_strain;
   sum.min_volume_ratio = acc_.min_volume_ratio;
   sum.max_von_mises_kPa = acc_.max_von_mises_kPa;
-  sum.slip_m = acc_.slip_m;
+  // Slip is measured over the hold: a trial that never reached it has none (NaN, null in the summary).
+  sum.slip_m = hold_started_ ? acc_.slip_m : std::numeric_limits<double>::quiet_NaN();
   sum.lift_height_m = acc_.lift_height_m;
   if (hold_samples_ > 0) {
     sum.mean_contact_pressure_kPa = pressure_sum_ / hold_samples_;

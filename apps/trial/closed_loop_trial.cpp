@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 
 #include "controller/adaptive_grasp_controller.h"
 #include "controller/controller_factory.h"
@@ -18,6 +19,13 @@
 
 namespace twin {
 namespace {
+
+// Seconds as a user wrote them ("2", "25.5"), not std::to_string's "2.000000".
+std::string formatSeconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", s);
+  return buf;
+}
 
 /// Collects delivered messages for the controller's next update (and forwards them to a dump).
 class InboxSink : public MessageSink {
@@ -208,16 +216,18 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
   rig.finish(scene);
   sum.final_state = controller->stateName();
   if (adaptive) sum.regrasps = adaptive->diagnostics().regrasps;
-  sum.pose_error_mm = pose_n ? std::sqrt(pose_sq_mm / pose_n) : 0;
-  sum.pose_error_deg = pose_n ? std::sqrt(pose_sq_deg / pose_n) : 0;
-  sum.velocity_error_mm_s = pose_n ? std::sqrt(vel_sq / pose_n) : 0;
-  sum.force_error_N = force_n ? force_err / force_n : 0;
+  // A window the trial never reached has no error, not a perfect one: NaN, written as null.
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  sum.pose_error_mm = pose_n ? std::sqrt(pose_sq_mm / pose_n) : none;
+  sum.pose_error_deg = pose_n ? std::sqrt(pose_sq_deg / pose_n) : none;
+  sum.velocity_error_mm_s = pose_n ? std::sqrt(vel_sq / pose_n) : none;
+  sum.force_error_N = force_n ? force_err / force_n : none;
   sum.sim_time_s = toSeconds(world.time());
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   sum.real_time_factor = sum.wall_time_s > 0 ? sum.sim_time_s / sum.wall_time_s : 0;
   outcome.finish(scenario.grasp, scene.resolvedObject(), sum);
   if (!sum.sim_failure && !controller->finished())
-    sum.failure_reason = "controller did not finish within " + std::to_string(options.max_duration_s) + " s (in " +
+    sum.failure_reason = "controller did not finish within " + formatSeconds(options.max_duration_s) + " s (in " +
                          sum.final_state + "); " + sum.failure_reason;
   return sum;
 }

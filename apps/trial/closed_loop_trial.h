@@ -22,7 +22,8 @@ struct ClosedLoopOptions {
 
 /// Runs the scenario's object and sensors with the chosen controller. The summary adds the
 /// method, pose_error_mm / pose_error_deg (RMS tcp tracking error against the controller's
-/// reference from load to place), velocity_error_mm_s (RMS tcp speed error, same window) and force_error_N (mean |pad force - f_d| in the hold).
+/// reference from load to place), velocity_error_mm_s (RMS tcp speed error, same window) and force_error_N (mean |pad force - f_d| in the hold);
+/// each is NaN (null in summary.json) when the trial ended before its window.
 EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOptions& options, std::ostream& trace,
                                     std::ostream* progress = nullptr);
 

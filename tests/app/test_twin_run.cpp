@@ -154,6 +154,24 @@ TEST(TwinRun, BadOptionsAreErrorsBeforeAnythingIsWritten) {
   fs::remove_all(dir);
 }
 
+// A closed-loop trial stopped before the arm reaches the object measured no tracking, force or slip
+// error: the summary says null, not 0 (which would read as perfect), and the banner states the
+// closed loop's time limit rather than the scripted grasp's duration.
+TEST(TwinRun, ClosedLoopTrialStoppedEarlyReportsNoErrorsAsNull) {
+  const fs::path dir = freshDir("twin_early_stop");
+  std::string out;
+  ASSERT_EQ(runTwin("run " + defaultScenario() + " --out " + (dir / "o").string() + " --method full --max-duration 0.3", &out), 0)
+      << out;
+  EXPECT_NE(out.find("up to 0.3 s simulated"), std::string::npos) << out;
+  EXPECT_NE(out.find("did not finish within 0.3 s"), std::string::npos) << out;
+  const std::string summary = slurp(dir / "o" / "summary.json");
+  for (const char* key : {"pose_error_mm", "pose_error_deg", "velocity_error_mm_s", "force_error_N", "slip_m"})
+    EXPECT_NE(summary.find("\"" + std::string(key) + "\": null"), std::string::npos) << key << " in " << summary;
+  EXPECT_NE(summary.find("\"success\": false"), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("grasp_force_N"), std::string::npos) << "the scripted plan's force is not a controller's";
+  fs::remove_all(dir);
+}
+
 // A dump folder that already holds images gets a warning (the run would mix two episodes there)
 // and keeps them. The run is stopped early by an EGL platform that does not exist, after the check.
 TEST(TwinRun, DumpIntoAnEarlierDumpWarnsAndDeletesNothing) {
