@@ -122,7 +122,9 @@ Scenario parseScenario(const ConfigNode& root) {
   Scenario s;
   s.source_file = root.file();
   root.allowOnly({"name", "seed", "physics", "robot", "table", "object", "grasp", "sensors", "output"});
-  s.name = root.text("name", s.name);
+  // Unnamed, a scenario is called after its file, not after the default scenario.
+  const std::string stem = std::filesystem::path(root.file()).stem().string();
+  s.name = root.text("name", stem.empty() ? s.name : stem);
   s.seed = static_cast<std::uint64_t>(root.integer("seed", 1, 0, (1LL << 62)));
   if (auto p = root.optionalMap("physics")) parsePhysics(*p, s);
   s.robot_urdf = defaultRobotUrdfPath();

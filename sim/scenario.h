@@ -53,7 +53,7 @@ struct GraspPlan {
 
 struct Scenario {
   std::string source_file;
-  std::string name = "default_grasp";
+  std::string name = "scenario";     ///< without `name`: the file's stem
   std::uint64_t seed = 1;
   PhysicsSettings physics;
   bool auto_substeps = true;         ///< substeps from the object's stable step (sim/stable_step.h)

@@ -23,6 +23,8 @@ TEST(Scenario, DefaultsAreValidAndDurationAddsThePhases) {
   EXPECT_EQ(s.physics.step_us, 500);
   EXPECT_TRUE(s.auto_substeps);
   EXPECT_NEAR(s.durationSeconds(), 1.0 + 1.0 + 1.0 + 1.0 + 2.0 + 1.0 + 0.5, 1e-12);
+  // Unnamed, a scenario is called after its file (not "default_grasp", which it is not).
+  EXPECT_EQ(parseScenario(ConfigNode::loadString("seed: 2\n", "/some/where/my_trial.yaml")).name, "my_trial");
 }
 
 TEST(Scenario, BadInputNamesFileFieldAndExpectation) {
