@@ -165,7 +165,8 @@ std::string ConfigNode::choice(const std::string& key, const std::string& fallba
 std::vector<double> ConfigNode::vector(const std::string& key, std::size_t length) const {
   const YAML::Node n = required(key);
   if (!n.IsSequence() || n.size() != length)
-    fail(key, "expected a list of " + std::to_string(length) + " numbers, found " + describe(n));
+    fail(key, "expected a list of " + std::to_string(length) + " numbers, found " +
+                  (n.IsSequence() ? "a list of " + std::to_string(n.size()) : describe(n)));
   std::vector<double> out(length);
   for (std::size_t i = 0; i < length; ++i) {
     if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], out[i]) || !std::isfinite(out[i]))

@@ -43,6 +43,14 @@ TEST(Config, OutOfRangeAndWrongTypeSayWhatWasExpected) {
     EXPECT_NE(std::string(e.what()).find("expected a finite number, found 'abc'"), std::string::npos) << e.what();
   }
   EXPECT_THROW(c.number("absent"), InputError);
+  // A list of the wrong length says how long it was.
+  auto v = ConfigNode::loadString("xy: [1, 2, 3]\n", "m.yaml");
+  try {
+    v.vector("xy", 2);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected a list of 2 numbers, found a list of 3"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Config, MissingFileAndSyntaxErrorNameTheFile) {
