@@ -60,9 +60,11 @@ void warnAboutEarlierDump(const std::string& dump_dir) {
 
 int run(const RunOptions& o) {
   std::filesystem::path trace_tmp;  // set once opened; removed again if the run fails
+  std::filesystem::path made_out;   // the --out folder, if this run made it; removed again if the run fails and it is empty
   auto fail = [&](const std::string& message, int rc) {
     std::error_code ignored;
     if (!trace_tmp.empty()) std::filesystem::remove(trace_tmp, ignored);
+    if (!made_out.empty() && std::filesystem::is_empty(made_out, ignored)) std::filesystem::remove(made_out, ignored);
     std::cerr << "twin run: error: " << message << std::endl;
     return rc;
   };
@@ -89,6 +91,7 @@ int run(const RunOptions& o) {
                                                        : defaultSensorRigSettings();
 #endif
     if (!o.dump_dir.empty()) warnAboutEarlierDump(o.dump_dir);
+    if (!std::filesystem::exists(o.out_dir)) made_out = o.out_dir;
     std::filesystem::create_directories(o.out_dir);
     const std::filesystem::path dir(o.out_dir);
     trace_tmp = dir / "trace.csv.tmp";

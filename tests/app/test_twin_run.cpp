@@ -154,6 +154,22 @@ TEST(TwinRun, BadOptionsAreErrorsBeforeAnythingIsWritten) {
   fs::remove_all(dir);
 }
 
+// An error found only when the scene is built (here the robot's meshes are missing beside a copied
+// URDF) leaves no output folder behind when the run made it, and keeps one that was there.
+TEST(TwinRun, SceneErrorRemovesTheOutputFolderItMadeOnly) {
+  const fs::path dir = freshDir("twin_scene_error");
+  fs::copy_file(fs::path(TWIN_SOURCE_DIR) / "assets/robots/ur5e_gripper.urdf", dir / "robot.urdf");
+  std::ofstream(dir / "s.yaml") << "name: s\nrobot:\n  urdf: robot.urdf\n";
+  std::string out;
+  EXPECT_EQ(runTwin("run " + (dir / "s.yaml").string() + " --out " + (dir / "new").string(), &out), 2) << out;
+  EXPECT_NE(out.find("meshes/"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "new"));
+  seedEarlierOutputs(dir / "old");
+  EXPECT_EQ(runTwin("run " + (dir / "s.yaml").string() + " --out " + (dir / "old").string(), &out), 2) << out;
+  EXPECT_EQ(slurp(dir / "old" / "summary.json"), kEarlierSummary);
+  fs::remove_all(dir);
+}
+
 // A closed-loop trial stopped before the arm reaches the object measured no tracking, force or slip
 // error: the summary says null, not 0 (which would read as perfect), and the banner states the
 // closed loop's time limit rather than the scripted grasp's duration.
