@@ -13,6 +13,7 @@
 #include "controller/controller_config.h"
 #include "controller/engineered_encoders.h"
 #include "controller/grasp_methods.h"
+#include "controller/grasp_state_machine.h"
 #include "controller/semantic_fusion.h"
 #include "controller/stiffness_estimator.h"
 #include "controller/wrench_history_encoder.h"
@@ -63,15 +64,20 @@ class AdaptiveGraspController final : public ControlPolicy {
   const Eigen::VectorXd& tactileCode() const { return tactile_code_; }
 
  private:
+  static constexpr double kGravity = 9.81;
+  static constexpr double kOpenWidth_m = 0.085;  // docs/robot.md: 85 mm between the pad faces when open
+
+  // Sensing (adaptive_grasp_sensing.cpp).
   void ingest(const SensorInbox& inbox);
   void handleFrame(const CameraFrameMsg& frame);
   void runFusion(TimeUs now_us);
   void computeForceTargets();
   GraspObservations observe(TimeUs now_us, const SensorInbox& inbox, double dt_s);
+  Vector6d externalWrench_W() const;
+  // Decisions (adaptive_grasp_controller.cpp).
   void enterState(TimeUs now_us);
   GripperCommand gripperCommand(TimeUs now_us, const SensorInbox& inbox, double dt_s);
   ImpedanceGains gainsFor(GraspState s) const;
-  Vector6d externalWrench_W() const;
 
   MethodFlags flags_;
   ControllerConfig config_;

@@ -18,6 +18,10 @@ enum class GraspState {
 };
 constexpr int kNumGraspStates = 13;
 const char* graspStateName(GraspState s);
+/// The states in which the fingers carry the object: load to place.
+inline bool holdsObject(GraspState s) {
+  return s == GraspState::kLoad || s == GraspState::kLift || s == GraspState::kHoldTransport || s == GraspState::kPlace;
+}
 
 struct GraspObservations {
   bool object_perceived = false;  ///< perception has a grasp candidate
