@@ -14,12 +14,13 @@
 #include <optional>
 #include <sstream>
 
+#include "apps/calibrate_inputs.h"
 #include "apps/cli_checks.h"
 #include "calibration/calibration_model_io.h"
 #include "calibration/calibration_pipeline.h"
 #include "calibration/catalog_overlay.h"
+#include "calibration/csv_table.h"
 #include "calibration/data_location.h"
-#include "calibration/fruit_trial_reader.h"
 #include "calibration/hyperelastic_fit.h"
 #include "calibration/leave_one_out.h"
 #include "calibration/report_writer.h"
@@ -32,38 +33,20 @@
 #include "core/error.h"
 
 namespace cal = twin::calibration;
+using twin::calibrate_cli::CalibrateArgs;
+using twin::calibrate_cli::LoadedData;
+using twin::calibrate_cli::loadData;
+using twin::calibrate_cli::untilForces;
 
 namespace {
-
-struct CalibrateArgs {
-  std::string data_dir;
-  std::string out;
-  std::string overlay;
-  std::string model;
-  std::string category;
-  double until_force_N = 0;
-  std::string until_force_list;  // "kiwi=1,banana=4"
-  std::vector<std::string> files;
-  std::vector<std::string> extra_trials;
-  double node_step_N = 0.5;
-  int repeat = 3;
-  std::string fruits;           // replay: "kiwi,mango" (empty: every category)
-  int max_trials = 0;           // replay: first N trials per category in trials.csv order (0: all)
-  std::string modulus = "twin"; // replay: which E goes into the simulated squeeze
-  bool no_twin_mapping = false; // fit: skip the Bullet reference squeezes (the overlay then cannot be loaded)
-  // squeeze-check: one simulated squeeze against Hertz
-  double radius_mm = 25.0, youngs_Pa = 2.7e5, density = 0, poisson = 0.3, closure_mm = 3.0, pad_friction = 0.8, rate_mm_s = 10.0;
-  int cells = 8;
-  double polar_grading = 0.3, depth_grading = 0.6;
-  bool full_sphere = false;
-};
 
 double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
-/// Runs a handler; user errors go to stderr with exit code 2, nothing half-written remains
-/// (every output is written to a temp file and renamed).
+/// Runs a handler; user errors go to stderr with exit code 2. Every output location is checked
+/// before any work, and every output is staged in a temp file and renamed only once all are
+/// written, so a failed run leaves the earlier files as they were.
 void guarded(const std::function<void()>& body) {
   try {
     body();
@@ -72,63 +55,8 @@ void guarded(const std::function<void()>& body) {
     throw CLI::RuntimeError(2);
   } catch (const twin::InvariantError& e) {
     std::cerr << "twin calibrate: internal error: " << e.what() << "\n";
-    throw CLI::RuntimeError(3);
+    throw CLI::RuntimeError(4);  // README "Exit codes": 3 is a simulation failure, 4 internal
   }
-}
-
-struct LoadedData {
-  std::string fruit_dir;
-  std::vector<cal::SqueezeTrial> trials;
-  std::vector<cal::TensileCurve> curves;
-};
-
-LoadedData loadData(const CalibrateArgs& a) {
-  LoadedData d;
-  const auto fruit = cal::findFruitSqueezeDir(a.data_dir);
-  if (!fruit) {
-    throw twin::InputError(cal::resolveDataDir(a.data_dir), "",
-                           "no fruit-squeeze/trials.csv here; pass --data DIR or set TWIN_DATA_DIR "
-                           "(default: the compiled-in " + cal::compiledDefaultDataDir() + ")");
-  }
-  d.fruit_dir = *fruit;
-  d.trials = cal::loadFruitSqueezeDataset(*fruit);
-  for (const std::string& f : a.extra_trials) {
-    // Twin-recorded or rig-exported trials join the real ones through the same reader/fit path.
-    cal::SqueezeTrial t = cal::readAnyTrialFile(f, "");
-    if (t.format == "fruit-squeeze")
-      throw twin::InputError(f, "format", "expected a '# format: twin-trial-v1' or 'rig-export-v1' line (the category comes from it)");
-    if (!t.rupture_force_N) throw twin::InputError(f, "rupture_force_N", "a training trial needs a rupture label");
-    d.trials.push_back(std::move(t));
-  }
-  if (const auto sil = cal::findSiliconeTensileDir(a.data_dir)) d.curves = cal::loadTensileCurves(*sil);
-  return d;
-}
-
-/// F per category: the --until-force list, else the largest multiple of 0.5 N strictly below the
-/// category's lowest labelled rupture force, so every trial is still intact at F.
-std::map<std::string, double> untilForces(const CalibrateArgs& a, const std::vector<cal::SqueezeTrial>& trials) {
-  std::map<std::string, double> lowest;
-  for (const auto& t : trials) {
-    if (!t.rupture_force_N) continue;
-    auto it = lowest.find(t.category);
-    if (it == lowest.end() || *t.rupture_force_N < it->second) lowest[t.category] = *t.rupture_force_N;
-  }
-  std::map<std::string, double> out;
-  for (const auto& [c, low] : lowest) out[c] = std::max(0.5, std::ceil(low / 0.5 - 1.0) * 0.5);
-  std::stringstream ss(a.until_force_list);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (item.empty()) continue;
-    const auto eq = item.find('=');
-    if (eq == std::string::npos) throw twin::InputError("--until-force", item, "expected NAME=FORCE_N, e.g. kiwi=1.0");
-    const std::string name = item.substr(0, eq);
-    char* end = nullptr;
-    const double v = std::strtod(item.c_str() + eq + 1, &end);
-    if (*end != '\0' || !(v > 0)) throw twin::InputError("--until-force", name, "expected a positive force in N, found '" + item.substr(eq + 1) + "'");
-    if (!out.count(name)) throw twin::InputError("--until-force", name, "no trials of this category in the data");
-    out[name] = v;
-  }
-  return out;
 }
 
 std::vector<cal::LooCategoryResult> runLoo(const std::vector<cal::SqueezeTrial>& trials,
@@ -152,6 +80,11 @@ std::string defaultOverlayPath(const std::string& model_path) {
 /// category, calibration/twin/twin_catalog_mapping.h), each timed on its own: the fit's < 5 s
 /// target (`bench`) is about the fits; the mapping is simulation and is reported separately.
 void runFit(const CalibrateArgs& a) {
+  const std::string overlay = a.overlay.empty() ? defaultOverlayPath(a.out) : a.overlay;
+  cal::checkOutputFile(a.out, "--out");
+  cal::checkOutputFile(overlay, "--overlay");
+  if (twin::calibrate_cli::samePath(a.out, overlay))
+    throw twin::InputError(overlay, "--overlay", "is the same file as --out; expected two different files");
   const auto t0 = std::chrono::steady_clock::now();
   LoadedData d = loadData(a);
   cal::CalibrateOptions o;
@@ -163,9 +96,10 @@ void runFit(const CalibrateArgs& a) {
   std::map<std::string, cal::TwinCatalogValues> twin_values;
   if (!a.no_twin_mapping) twin_values = cal::mapModelToTwin(model, d.trials, &std::cerr);
   const auto t3 = std::chrono::steady_clock::now();
-  cal::writeCalibrationModel(a.out, model);
-  const std::string overlay = a.overlay.empty() ? defaultOverlayPath(a.out) : a.overlay;
-  cal::writeCatalogOverlay(overlay, model, twin_values);
+  cal::StagedFiles outputs;  // both written before either replaces its earlier file
+  outputs.stage(a.out, cal::formatCalibrationModel(model));
+  outputs.stage(overlay, cal::formatCatalogOverlay(model, twin_values));
+  outputs.commit();
   std::cout << "fitted " << d.trials.size() << " trials in " << model.categories.size() << " categories";
   if (model.silicone) std::cout << " and " << model.silicone->materials.size() << " silicone curves";
   std::printf(" in %.2f s (load %.2f s), twin mapping (%zu reference squeezes) %.2f s\nmodel: %s\ncatalog overlay: %s\n",
@@ -174,6 +108,16 @@ void runFit(const CalibrateArgs& a) {
 
 void runPredict(const CalibrateArgs& a) {
   const cal::CalibrationModel model = cal::readCalibrationModel(a.model);
+  if (const auto it = model.categories.find(a.category); it != model.categories.end() && !it->second.rupture_nodes.empty()) {
+    const double top_N = it->second.rupture_nodes.back().until_force_N;
+    if (a.until_force_N > top_N + 1e-9) {
+      std::fprintf(stderr,
+                   "twin calibrate: warning: --until-force %g N is above the model's last %s node (%g N): the "
+                   "prediction uses that node, from the samples before %g N, and extrapolates beyond the forces "
+                   "its trials were intact at\n",
+                   a.until_force_N, a.category.c_str(), top_N, top_N);
+    }
+  }
   // Read (and so validate) every file before printing anything: no partial table on error.
   std::ostringstream out;
   out << "file,predicted_rupture_force_N,low_N,high_N\n";
@@ -190,8 +134,10 @@ void runPredict(const CalibrateArgs& a) {
 void printLoo(const std::vector<cal::LooCategoryResult>& loo) {
   std::printf("fruit,until_force_N,trials,predicted,mae_ours_N,mae_source_N,mae_mean_N,interval_coverage\n");
   for (const auto& r : loo) {
-    std::printf("%s,%.2f,%d,%d,%.4f,%.4f,%.4f,%.3f\n", r.category.c_str(), r.until_force_N, r.trials, r.predicted,
-                r.mae_ours_N, r.mae_source_N, r.mae_mean_N, r.interval_coverage);
+    // A category with nothing predicted has no error to report: empty fields, not 0.
+    std::printf("%s,%.2f,%d,%d,%s,%s,%s,%s\n", r.category.c_str(), r.until_force_N, r.trials, r.predicted,
+                cal::csvNumber(r.mae_ours_N, "%.4f").c_str(), cal::csvNumber(r.mae_source_N, "%.4f").c_str(),
+                cal::csvNumber(r.mae_mean_N, "%.4f").c_str(), cal::csvNumber(r.interval_coverage, "%.3f").c_str());
   }
 }
 
@@ -201,7 +147,9 @@ void runLooCommand(const CalibrateArgs& a) {
 }
 
 void runReport(const CalibrateArgs& a, const std::string& command_line) {
+  cal::checkReportOutputs(a.out, "--out");
   LoadedData d = loadData(a);
+  const std::map<std::string, double> forces = untilForces(a, d.trials);
   const auto t0 = std::chrono::steady_clock::now();
   cal::CalibrateOptions o;
   o.node_step_N = a.node_step_N;
@@ -211,7 +159,7 @@ void runReport(const CalibrateArgs& a, const std::string& command_line) {
   cal::ReportInputs in;
   in.model = &model;
   in.trials = &d.trials;
-  in.loo = runLoo(d.trials, untilForces(a, d.trials));
+  in.loo = runLoo(d.trials, forces);
   in.command_line = command_line;
   in.fit_seconds = fit_s;
   const auto plots = cal::writeCalibrationReport(a.out, in);
@@ -244,6 +192,7 @@ void runBench(const CalibrateArgs& a) {
 /// (calibration/twin/trial_replay.h); per-trial CSV to --out, per-category summary on stdout,
 /// progress on stderr.
 void runReplay(const CalibrateArgs& a) {
+  cal::checkOutputFile(a.out, "--out");
   LoadedData d = loadData(a);
   std::optional<cal::CalibrationModel> model;
   if (!a.model.empty()) model = cal::readCalibrationModel(a.model);
@@ -275,16 +224,32 @@ void runReplay(const CalibrateArgs& a) {
   std::printf("fruit,radius_mm,trials,replayed,reference_E_Pa,median_rms_N,mean_rms_N,p90_rms_N,median_rms_over_peak,"
               "median_E_twin_over_E_hertz,median_twin_pressure_at_rupture_kPa\n");
   for (const auto& c : results) {
-    std::printf("%s,%.1f,%zu,%d,%.3g,%.4f,%.4f,%.4f,%.4f,%.4f,%.4g\n", c.category.c_str(), c.geometry.object_radius_mm,
-                c.trials.size(), c.ok, c.reference_E_Pa, c.rms_N.median, c.rms_N.mean, c.rms_N.p90,
-                c.rms_over_peak.median, c.twin_over_hertz_E.median, c.twin_pressure_at_rupture_kPa.median);
+    // A fruit with no trial replayed (or no reference squeeze) has no error to report: empty fields.
+    auto stat = [&](double v, const char* f) { return cal::csvNumber(c.ok > 0 ? v : cal::kNotMeasured, f); };
+    const std::string ref = cal::csvNumber(c.reference_E_Pa > 0 ? c.reference_E_Pa : cal::kNotMeasured, "%.3g");
+    std::printf("%s,%.1f,%zu,%d,%s,%s,%s,%s,%s,%s,%s\n", c.category.c_str(), c.geometry.object_radius_mm, c.trials.size(),
+                c.ok, ref.c_str(), stat(c.rms_N.median, "%.4f").c_str(), stat(c.rms_N.mean, "%.4f").c_str(),
+                stat(c.rms_N.p90, "%.4f").c_str(), stat(c.rms_over_peak.median, "%.4f").c_str(),
+                stat(c.twin_over_hertz_E.median, "%.4f").c_str(), stat(c.twin_pressure_at_rupture_kPa.median, "%.4g").c_str());
   }
   std::printf("per-trial replay (modulus: %s): %s\n", cal::toString(modulus).c_str(), a.out.c_str());
 }
 
-/// `squeeze-check`: one Bullet squeeze of the declared set-up (or a variant) against Hertz.
+/// `squeeze-check`: one Bullet squeeze of the declared set-up (or a variant) against Hertz; its closing
+/// rate defaults to 10 mm/s, not the replay's 20 mm/s (calibrate_inputs.h).
 void runSqueezeCheck(const CalibrateArgs& a) {
   const cal::SqueezeGeometry g{a.radius_mm, a.poisson, "squeeze-check"};
+  // Beyond the calibration squeezes' cap the mesh is crushed far past Hertz's range, and a closure
+  // near the diameter runs for minutes before failing: refused before the simulation.
+  const double cap_mm = cal::maxCalibrationClosure_mm(g);
+  if (a.closure_mm > cap_mm + 1e-9) {
+    char why[240];
+    std::snprintf(why, sizeof why,
+                  "expected at most %.1f mm (%.0f %% of the %.1f mm diameter, the most the calibration squeezes "
+                  "close), found %g mm",
+                  cap_mm, 100 * cal::kMaxClosureOfDiameter, 2 * a.radius_mm, a.closure_mm);
+    throw twin::InputError("squeeze-check", "--closure-mm", why);
+  }
   cal::SphereSqueezeSpec spec = cal::twinCalibrationSqueeze(g, a.youngs_Pa, a.closure_mm);
   spec.mesh.cells = a.cells;
   spec.mesh.polar_grading = a.polar_grading;
@@ -372,21 +337,23 @@ void addCalibrateCommand(CLI::App& app) {
   replay->callback([args] { guarded([&] { runReplay(*args); }); });
 
   CLI::App* check = cal_cmd->add_subcommand(
-      "squeeze-check", "One Bullet squeeze of a sphere between two flat pads against Hertz (defaults: the set-up "
-                       "the replay and the twin recovery test use)");
+      "squeeze-check", "One Bullet squeeze of a sphere between two flat pads against Hertz (defaults: the mesh, "
+                       "material and pads the replay and the twin recovery test use, closed by 3 mm at 10 mm/s, "
+                       "where the replay closes at 20 mm/s)");
   check->add_option("--radius-mm", args->radius_mm, "Sphere radius, mm")->check(twin::cli::positiveNumber());
   check->add_option("--modulus-Pa", args->youngs_Pa, "Young's modulus, Pa")->check(twin::cli::positiveNumber());
   check->add_option("--poisson", args->poisson, "Poisson ratio")->check(CLI::Range(0.0, 0.49));
-  check->add_option("--closure-mm", args->closure_mm, "Closure at the end of the ramp (both contacts), mm")
+  check->add_option("--closure-mm", args->closure_mm,
+                    "Closure at the end of the ramp (both contacts), mm; at most 20 % of the diameter")
       ->check(twin::cli::positiveNumber());
   check->add_option("--cells", args->cells, "Cells across the underlying cube-sphere (even)")->check(twin::cli::positiveNumber());
   check->add_option("--polar-grading", args->polar_grading, "Surface spacing at the poles relative to uniform, (0, 1]");
   check->add_option("--depth-grading", args->depth_grading, "Thinning of the surface layer at the poles, [0, 1)");
   check->add_flag("--full", args->full_sphere, "Simulate the full sphere instead of the hemisphere on its mirror plane");
   check->add_option("--pad-friction", args->pad_friction, "Pad friction coefficient")->check(twin::cli::nonNegativeNumber());
-  check->add_option("--density", args->density, "Density, kg/m^3 (default: the declared set-up's)")
+  check->add_option("--density", args->density, "Density, kg/m^3 (default: the replay's 4000, mass scaling)")
       ->check(twin::cli::positiveNumber());
-  check->add_option("--rate-mm-s", args->rate_mm_s, "Closing speed, mm/s")->check(twin::cli::positiveNumber());
+  check->add_option("--rate-mm-s", args->rate_mm_s, "Closing speed, mm/s (default 10; the replay's squeezes close at 20)")->check(twin::cli::positiveNumber());
   check->callback([args] { guarded([&] { runSqueezeCheck(*args); }); });
 }
 

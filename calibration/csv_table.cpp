@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -87,6 +88,15 @@ TextTable parseTextCsv(const std::string& text, const std::string& origin, char 
       table.header = splitCells(t, separator);
       table.header_line = line_no;
       have_header = true;
+      // A name given twice would make the column read depend on which one comes first.
+      for (std::size_t i = 0; i < table.header.size(); ++i) {
+        for (std::size_t j = i + 1; j < table.header.size(); ++j) {
+          if (table.header[i].empty() || table.header[i] != table.header[j]) continue;
+          throw InputError(origin, table.header[i], "line " + std::to_string(line_no) + ": column '" + table.header[i] +
+                                                        "' appears twice (columns " + std::to_string(i + 1) + " and " +
+                                                        std::to_string(j + 1) + "); expected each column once");
+        }
+      }
       continue;
     }
     if (t.empty()) continue;  // trailing blank lines are harmless
@@ -109,6 +119,13 @@ TextTable parseTextCsv(const std::string& text, const std::string& origin, char 
 
 TextTable readTextCsv(const std::string& path, char separator) {
   return parseTextCsv(readWholeFile(path), path, separator);
+}
+
+std::string csvNumber(double value, const char* printf_format) {
+  if (!std::isfinite(value)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, printf_format, value);
+  return buf;
 }
 
 double parseNumberCell(const std::string& file, int line, int column_index, const std::string& column_name,

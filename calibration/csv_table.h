@@ -49,6 +49,10 @@ NumericTable toNumericTable(const TextTable& table, const std::vector<std::strin
 double parseNumberCell(const std::string& file, int line, int column_index, const std::string& column_name,
                        const std::string& cell);
 
+/// `value` printed with `printf_format` (e.g. "%.4f"), or an empty cell when it is not finite: the
+/// outputs' way of saying that a quantity was not measured (never a 0 that reads as a result).
+std::string csvNumber(double value, const char* printf_format);
+
 /// Reads a whole file; a missing or unreadable file is an InputError.
 std::string readWholeFile(const std::string& path);
 

@@ -8,6 +8,10 @@
 
 namespace twin::calibration {
 
+const char* const kFruitSqueezeFruitNames = "banana, kiwi or mango";
+
+bool isFruitSqueezeFruit(const std::string& name) { return name == "banana" || name == "kiwi" || name == "mango"; }
+
 std::vector<FruitTrialIndexEntry> readFruitTrialIndex(const std::string& path) {
   const TextTable table = readTextCsv(path);
   const std::vector<std::string> required = {"file", "fruit", "split", "rupture_force_N", "samples"};
@@ -38,6 +42,11 @@ std::vector<FruitTrialIndexEntry> readFruitTrialIndex(const std::string& path) {
     if (e.file.empty() || e.fruit.empty()) {
       throw InputError(path, e.file.empty() ? "file" : "fruit",
                        "line " + std::to_string(e.line) + ": expected a non-empty name");
+    }
+    if (!isFruitSqueezeFruit(e.fruit)) {
+      throw InputError(path, "fruit", "line " + std::to_string(e.line) + ", column " + std::to_string(fruit_col + 1) +
+                                          ": unknown fruit '" + e.fruit + "'; expected " + kFruitSqueezeFruitNames +
+                                          " (the fruits whose pads and size this data set declares)");
     }
     if (e.rupture_force_N <= 0) {
       throw InputError(path, "rupture_force_N", "line " + std::to_string(e.line) + ": expected a positive force, found " +

@@ -18,6 +18,11 @@ struct FruitTrialIndexEntry {
   int line = 0;  ///< line in trials.csv (for errors)
 };
 
+/// The fruits of the fruit-squeeze data set: banana, kiwi, mango. Only for these are the pads
+/// (compliance_model.h) and the assumed size (contact_geometry.h) known; any other name is an error.
+bool isFruitSqueezeFruit(const std::string& name);
+extern const char* const kFruitSqueezeFruitNames;  ///< "banana, kiwi or mango", for messages
+
 /// Reads trials.csv. Errors name the line, the column and what was expected.
 std::vector<FruitTrialIndexEntry> readFruitTrialIndex(const std::string& trials_csv_path);
 

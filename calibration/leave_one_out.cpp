@@ -1,6 +1,7 @@
 #include "calibration/leave_one_out.h"
 
 #include <cmath>
+#include <limits>
 
 #include "calibration/calibration_pipeline.h"
 #include "calibration/fit_statistics.h"
@@ -84,6 +85,9 @@ LooCategoryResult leaveOneOutCategory(const std::vector<const SqueezeTrial*>& tr
     out.mae_source_N = sum_source / out.predicted;
     out.mae_mean_N = sum_mean / out.predicted;
     out.interval_coverage = static_cast<double>(covered) / out.predicted;
+  } else {
+    // Nothing predicted, nothing measured: a 0 here would read as a perfect prediction.
+    out.mae_ours_N = out.mae_source_N = out.mae_mean_N = out.interval_coverage = std::numeric_limits<double>::quiet_NaN();
   }
   return out;
 }

@@ -29,8 +29,9 @@ struct LooCategoryResult {
   std::string category;
   double until_force_N = 0;
   int trials = 0, predicted = 0;
+  /// NaN when no trial was predicted (predicted == 0): not measured, printed as an empty field.
   double mae_ours_N = 0, mae_source_N = 0, mae_mean_N = 0;
-  double interval_coverage = 0;  ///< fraction of actual forces inside [low, high]
+  double interval_coverage = 0;  ///< fraction of actual forces inside [low, high]; NaN as above
   std::vector<LooTrialResult> results;
 };
 

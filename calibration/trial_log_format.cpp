@@ -170,6 +170,19 @@ SqueezeTrial readAnyTrialFile(const std::string& path, const std::string& catego
     if (it->second == "rig-export-v1") return parseRigExportLog(text, path);
     throw InputError(path, "format", "unknown format '" + it->second + "'; expected twin-trial-v1 or rig-export-v1");
   }
+  // Only a fruit-squeeze file has no format line. A header with the twin's or the rig's columns is
+  // one of theirs that lost its line: say so, rather than that it lacks the fruit-squeeze columns.
+  for (const char* column : {"gripper_aperture_mm", "gelsight_force_N", "gripper_force_N", "tactile_force_N"}) {
+    if (probe.columnIndex(column) < 0) continue;
+    throw InputError(path, "format", "line " + std::to_string(probe.header_line) + ": the header has '" + column +
+                                         "' but no '# format:' line comes before it; expected '# format: rig-export-v1' "
+                                         "or '# format: twin-trial-v1' (a fruit-squeeze file has t_s,force_N,"
+                                         "goal_force_N,position_mm)");
+  }
+  if (!category.empty() && !isFruitSqueezeFruit(category)) {
+    throw InputError(path, "category", "a fruit-squeeze file (no '# format:' line) is read with the pads of its fruit; "
+                                       "expected " + std::string(kFruitSqueezeFruitNames) + ", found '" + category + "'");
+  }
   return readFruitSqueezeTrial(path, category);
 }
 

@@ -47,11 +47,12 @@ std::string formatHertzCheck(const HertzCheck& c, const SphereSqueezeSpec& spec,
   const SqueezeGeometry g = geometryOf(spec);
   const TetMesh mesh = makePoleGradedSphere(spec.mesh);
   std::string out;
-  char buf[256];
+  char buf[400];
   std::snprintf(buf, sizeof buf,
-                "# R %.1f mm, E %.4g Pa, nu %.2f, %s, cells %d, polar grading %.2f, depth grading %.2f: %d nodes, "
-                "shortest edge %.2f mm, %d substeps, %.1f s wall\n",
-                g.object_radius_mm, spec.material.youngs_modulus_Pa, g.poisson_ratio,
+                "# R %.1f mm, E %.4g Pa, nu %.2f, density %g kg/m^3, closing at %g mm/s, pad friction %.2f, %s, cells %d, "
+                "polar grading %.2f, depth grading %.2f: %d nodes, shortest edge %.2f mm, %d substeps, %.1f s wall\n",
+                g.object_radius_mm, spec.material.youngs_modulus_Pa, g.poisson_ratio, spec.material.density_kg_m3,
+                spec.closure_rate_m_s * 1e3, spec.pad_friction,
                 spec.mesh.hemisphere ? "hemisphere on a frictionless mirror plane" : "full sphere", spec.mesh.cells,
                 spec.mesh.polar_grading, spec.mesh.depth_grading, c.squeeze.nodes, shortestEdge(mesh) * 1e3,
                 c.squeeze.substeps, c.squeeze.wall_s);

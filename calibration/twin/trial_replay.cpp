@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "calibration/calibration_pipeline.h"
+#include "calibration/csv_table.h"
 #include "calibration/stiffness_fit.h"
 #include "calibration/twin/twin_contact_law.h"
 #include "calibration/twin/twin_squeeze_setup.h"
@@ -161,18 +162,21 @@ std::string formatReplayCsv(const std::vector<CategoryReplay>& categories, Repla
       "hertz_rms_N,free_exponent,twin_E_Pa,twin_d_pre_mm,twin_law_rms_N,twin_beyond_table,modulus,sim_E_Pa,sim_d_pre_mm,"
       "sim_max_closure_mm,sim_nodes,sim_substeps,sim_wall_s,rms_N,rms_over_peak,hertz_p0_at_rupture_kPa,"
       "twin_pressure_at_rupture_kPa\n";
-  char buf[1024];
+  auto count = [](int n) { return n > 0 ? std::to_string(n) : std::string(); };
   for (const CategoryReplay& c : categories) {
     for (const TrialReplay& r : c.trials) {
-      std::snprintf(buf, sizeof buf,
-                    "%s,%s,%d,%s,%d,%.4f,%.4f,%.4f,%.6g,%.4f,%.4f,%.4f,%.6g,%.4f,%.4f,%.3f,%s,%.6g,%.4f,%.4f,%d,%d,%.2f,%.4f,%.4f,"
-                    "%.4g,%.4g\n",
-                    r.category.c_str(), shortName(r.file).c_str(), r.ok ? 1 : 0, r.note.c_str(), r.samples, r.max_compression_mm,
-                    r.peak_force_N, r.rupture_force_N, r.hertz_E_Pa, r.hertz_preload_mm, r.hertz_rms_N, r.free_exponent,
-                    r.twin_E_Pa, r.twin_preload_mm, r.twin_law_rms_N, r.twin_beyond_table, toString(modulus).c_str(), r.sim_E_Pa,
-                    r.sim_preload_mm, r.sim_max_closure_mm, r.sim_nodes, r.sim_substeps, r.sim_wall_s, r.rms_N,
-                    r.rms_over_peak, r.hertz_p0_at_rupture_kPa, r.twin_pressure_at_rupture_kPa);
-      s += buf;
+      const std::vector<std::string> cells = {
+          r.category, shortName(r.file), r.ok ? "1" : "0", r.note, std::to_string(r.samples),
+          csvNumber(r.max_compression_mm, "%.4f"), csvNumber(r.peak_force_N, "%.4f"), csvNumber(r.rupture_force_N, "%.4f"),
+          csvNumber(r.hertz_E_Pa, "%.6g"), csvNumber(r.hertz_preload_mm, "%.4f"), csvNumber(r.hertz_rms_N, "%.4f"),
+          csvNumber(r.free_exponent, "%.4f"), csvNumber(r.twin_E_Pa, "%.6g"), csvNumber(r.twin_preload_mm, "%.4f"),
+          csvNumber(r.twin_law_rms_N, "%.4f"), csvNumber(r.twin_beyond_table, "%.3f"), toString(modulus),
+          csvNumber(r.sim_E_Pa, "%.6g"), csvNumber(r.sim_preload_mm, "%.4f"), csvNumber(r.sim_max_closure_mm, "%.4f"),
+          count(r.sim_nodes), count(r.sim_substeps), csvNumber(r.sim_wall_s, "%.2f"), csvNumber(r.rms_N, "%.4f"),
+          csvNumber(r.rms_over_peak, "%.4f"), csvNumber(r.hertz_p0_at_rupture_kPa, "%.4g"),
+          csvNumber(r.twin_pressure_at_rupture_kPa, "%.4g")};
+      for (std::size_t i = 0; i < cells.size(); ++i) s += (i ? "," : "") + cells[i];
+      s += "\n";
     }
   }
   return s;

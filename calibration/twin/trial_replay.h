@@ -16,6 +16,7 @@
 // The real trial is force-ramped at about 1 N/s; the twin squeeze is closure-driven at 20 mm/s. Both
 // are quasi-static (damping is not identified, docs/calibration.md), so the curve, not the time
 // history, is what is compared.
+#include <limits>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -28,22 +29,29 @@ namespace twin::calibration {
 
 enum class ReplayModulus { twin, hertz };
 
+/// What a quantity holds until the step that measures it has run: a trial that stops early (a fit
+/// failed, it needs more closure than the cap, the simulation went non-finite) keeps NaN in the
+/// rest, which the CSV prints as an empty cell, never as a 0 that reads as a result.
+constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
+
 struct TrialReplay {
   std::string category, file;
   bool ok = false;
   std::string note;                   ///< why a trial was skipped (fit failed)
   int samples = 0;                    ///< loading samples compared
   double max_compression_mm = 0, peak_force_N = 0, rupture_force_N = 0;
-  double hertz_E_Pa = 0, hertz_preload_mm = 0, hertz_rms_N = 0, free_exponent = 0;
-  double twin_E_Pa = 0, twin_preload_mm = 0, twin_law_rms_N = 0;
-  double twin_beyond_table = 0;       ///< share of samples the law fit took from its d^1.5 continuation
-  double sim_E_Pa = 0, sim_preload_mm = 0, sim_max_closure_mm = 0;
-  int sim_nodes = 0, sim_substeps = 0;
-  double sim_wall_s = 0;
-  double rms_N = 0;                   ///< simulated vs real force over the loading samples
-  double rms_over_peak = 0;           ///< rms_N / the trial's peak loading force
-  double hertz_p0_at_rupture_kPa = 0;      ///< Hertz peak pressure at the rupture label, E_hertz
-  double twin_pressure_at_rupture_kPa = 0; ///< the twin's node pressure at the rupture label, E_twin
+  double hertz_E_Pa = kNotMeasured, hertz_preload_mm = kNotMeasured, hertz_rms_N = kNotMeasured,
+         free_exponent = kNotMeasured;
+  double twin_E_Pa = kNotMeasured, twin_preload_mm = kNotMeasured, twin_law_rms_N = kNotMeasured;
+  double twin_beyond_table = kNotMeasured;  ///< share of samples the law fit took from its d^1.5 continuation
+  /// The modulus, preload and closure the replay squeeze uses (set when planned, even if not run).
+  double sim_E_Pa = kNotMeasured, sim_preload_mm = kNotMeasured, sim_max_closure_mm = kNotMeasured;
+  int sim_nodes = 0, sim_substeps = 0;  ///< 0: not simulated (an empty cell in the CSV)
+  double sim_wall_s = kNotMeasured;
+  double rms_N = kNotMeasured;        ///< simulated vs real force over the loading samples
+  double rms_over_peak = kNotMeasured;  ///< rms_N / the trial's peak loading force
+  double hertz_p0_at_rupture_kPa = kNotMeasured;       ///< Hertz peak pressure at the rupture label, E_hertz
+  double twin_pressure_at_rupture_kPa = kNotMeasured;  ///< the twin's node pressure at the rupture label, E_twin
 };
 
 struct CategoryReplay {
@@ -60,7 +68,8 @@ struct CategoryReplay {
 CategoryReplay replayCategory(const std::string& category, const std::vector<const SqueezeTrial*>& trials,
                               const SqueezeGeometry& geometry, ReplayModulus modulus, std::ostream* progress);
 
-/// CSV of every trial's replay (header + one row per trial).
+/// CSV of every trial's replay (header + one row per trial); a quantity not measured for a trial
+/// (kNotMeasured, or sim_nodes/sim_substeps 0) is an empty cell.
 std::string formatReplayCsv(const std::vector<CategoryReplay>& categories, ReplayModulus modulus);
 std::string toString(ReplayModulus modulus);
 
