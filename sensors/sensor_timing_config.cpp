@@ -1,6 +1,7 @@
 #include "sensors/sensor_timing_config.h"
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "core/error.h"
@@ -16,7 +17,11 @@ void readPeriod(const ConfigNode& n, TimeUs step_us, TimeUs& period_us) {
   if (has_rate) {
     key = "rate_Hz";
     const double rate = n.number(key);
-    if (!(rate > 0)) n.fail(key, "expected a positive rate, found " + std::to_string(rate));
+    if (!(rate > 0)) {
+      std::ostringstream m;
+      m << "expected a positive rate, found " << rate;
+      n.fail(key, m.str());
+    }
     const double period = 1e6 / rate;
     const double rounded = std::round(period);
     if (std::abs(period - rounded) > 1e-6 * period) {
@@ -36,9 +41,10 @@ void readPeriod(const ConfigNode& n, TimeUs step_us, TimeUs& period_us) {
   if (period_us <= 0) n.fail(key, "expected a positive period, found " + std::to_string(period_us));
   if (period_us % step_us != 0) {
     std::ostringstream s;
-    s << "period " << period_us << " us is not a whole number of physics steps of " << step_us
-      << " us; nearest valid periods: " << (period_us / step_us) * step_us << " or "
-      << (period_us / step_us + 1) * step_us << " us";
+    const TimeUs below = (period_us / step_us) * step_us, above = below + step_us;
+    s << "period " << period_us << " us is not a whole number of physics steps of " << step_us << " us; nearest valid ";
+    if (below > 0) s << "periods: " << below << " or " << above << " us";
+    else s << "period: " << above << " us (the physics step; a faster sensor needs a faster physics.rate_hz)";
     n.fail(key, s.str());
   }
 }
@@ -47,7 +53,11 @@ void readLatency(const ConfigNode& n, TimeUs& latency_us) {
   if (!n.has("latency_ms")) return;
   const double ms = n.numberIn("latency_ms", 0.0, 1e6);
   const double us = ms * 1e3;
-  if (std::abs(us - std::round(us)) > 1e-6) n.fail("latency_ms", "must be a whole number of microseconds, found " + std::to_string(ms) + " ms");
+  if (std::abs(us - std::round(us)) > 1e-6) {
+    std::ostringstream m;
+    m << std::setprecision(10) << "must be a whole number of microseconds, found " << ms << " ms";
+    n.fail("latency_ms", m.str());
+  }
   latency_us = static_cast<TimeUs>(std::llround(us));
 }
 
@@ -84,6 +94,11 @@ SensorTiming loadSensorTiming(const ConfigNode& node, TimeUs step_us) {
     if (s.phase) {
       readPhase(*sub, *s.phase);
       if (*s.phase % step_us != 0) sub->fail("phase_us", "must be a whole number of physics steps of " + std::to_string(step_us) + " us");
+      // The phase places the captures within one period; a longer one would only delay (or, past
+      // the episode, silently switch off) the sensor.
+      if (*s.phase >= *s.period)
+        sub->fail("phase_us", "must be below the period (" + std::to_string(*s.period) + " us), found " + std::to_string(*s.phase) +
+                                  (sub->has("phase_us") ? " us" : " us, the default: set phase_us"));
     }
   }
   if (const auto f = node.optionalMap("fusion")) {

@@ -147,6 +147,17 @@ TEST(SensorTimingConfig, RejectsUnknownKeysNonPositiveAndUnrepresentableRates) {
   EXPECT_NE(m.find("33000 or 33500"), std::string::npos) << m;
   m = errorOf("ft: {rate_Hz: 2000}\n", 1000);  // 2 kHz cannot be sampled from a 1 kHz physics
   EXPECT_NE(m.find("whole number of physics steps"), std::string::npos) << m;
+  EXPECT_EQ(m.find("0 or"), std::string::npos) << "a zero period is not a valid suggestion: " << m;
+  EXPECT_NE(m.find("nearest valid period: 1000 us"), std::string::npos) << m;
+  m = errorOf("camera: {rate_Hz: -0.5}\n", 500);
+  EXPECT_NE(m.find("found -0.5 ("), std::string::npos) << "the value as written, not std::to_string's: " << m;
+  // A phase places the captures within one period; a longer one would delay or switch the sensor off.
+  m = errorOf("tactile: {phase_us: 500000}\n", 500);
+  EXPECT_NE(m.find("tactile.phase_us"), std::string::npos) << m;
+  EXPECT_NE(m.find("below the period"), std::string::npos) << m;
+  m = errorOf("tactile: {period_us: 10000}\n", 500);  // the default 17 ms phase no longer fits
+  EXPECT_NE(m.find("the default: set phase_us"), std::string::npos) << m;
+  EXPECT_EQ(errorOf("tactile: {period_us: 10000, phase_us: 5000}\n", 500), "");
   m = errorOf("ft: {period_us: 0}\n", 500);
   EXPECT_NE(m.find("ft.period_us"), std::string::npos) << m;
   m = errorOf("ft: {rate_Hz: 2000, period_us: 500}\n", 500);
