@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <set>
 #include <sstream>
 
@@ -20,7 +21,7 @@ std::string describe(const YAML::Node& n) {
 
 std::string rangeText(double lo, double hi) {
   std::ostringstream s;
-  s << "[" << lo << ", " << hi << "]";
+  s << std::setprecision(10) << "[" << lo << ", " << hi << "]";
   return s.str();
 }
 
@@ -64,13 +65,26 @@ void ConfigNode::fail(const std::string& key, const std::string& problem) const 
 
 std::string ConfigNode::lineOf(const std::string& key) const {
   if (node_.IsMap() && node_[key].IsDefined()) {
+    // The key's own line: a null value's mark is where the parser met the next token.
+    for (const auto& kv : node_)
+      if (kv.first.as<std::string>() == key && kv.first.Mark().line >= 0)
+        return " (line " + std::to_string(kv.first.Mark().line + 1) + ")";
     const auto mark = node_[key].Mark();
     if (mark.line >= 0) return " (line " + std::to_string(mark.line + 1) + ")";
   }
+  // A key that is not there: where the map that should hold it is.
+  if (node_.IsMap() && !path_.empty() && node_.Mark().line >= 0)
+    return " (in '" + path_ + "' at line " + std::to_string(node_.Mark().line + 1) + ")";
   return "";
 }
 
-bool ConfigNode::has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull(); }
+bool ConfigNode::has(const std::string& key) const {
+  if (!node_.IsMap() || !node_[key].IsDefined()) return false;
+  // `key:` with nothing after it (or `~`) is null in YAML: almost always a value forgotten, which
+  // would otherwise silently take the default.
+  if (node_[key].IsNull()) fail(key, "has no value; give one, or remove the key for the default");
+  return true;
+}
 
 YAML::Node ConfigNode::required(const std::string& key) const {
   if (!has(key)) fail(key, "is required but missing");
@@ -113,7 +127,7 @@ double ConfigNode::numberIn(const std::string& key, double lo, double hi) const 
   const double v = number(key);
   if (v < lo || v > hi) {
     std::ostringstream s;
-    s << "expected a number in " << rangeText(lo, hi) << ", found " << v;
+    s << "expected a number in " << rangeText(lo, hi) << ", found " << node_[key].Scalar();  // as written
     fail(key, s.str());
   }
   return v;

@@ -106,3 +106,31 @@ TEST(Config, KeyGivenTwiceIsAnError) {
     EXPECT_NE(m.find("line 4"), std::string::npos) << m;
   }
 }
+
+// `key:` with no value is YAML null: an error, not the default; a missing required key says where
+// its map is; a value out of range is quoted as written (2.0000001, not a rounded 2).
+TEST(Config, EmptyValueMissingKeyAndRangeMessagesPointAtTheFile) {
+  auto c = ConfigNode::loadString("gel:\n  blur_sigma_px:\n  age: 2.0000001\nintrinsics:\n  fx: 600\n", "pad.yaml");
+  const ConfigNode gel = c.map("gel");
+  try {
+    gel.number("blur_sigma_px", 0.0);
+    FAIL() << "an empty value took the default";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gel.blur_sigma_px': has no value"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos) << e.what();
+  }
+  try {
+    gel.numberIn("age", 0.0, 2.0);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("found 2.0000001"), std::string::npos) << e.what();
+  }
+  try {
+    c.map("intrinsics").number("fy");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("intrinsics.fy': is required but missing (in 'intrinsics' at line 5)"),
+              std::string::npos)
+        << e.what();
+  }
+}
