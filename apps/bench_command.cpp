@@ -3,17 +3,25 @@
 #include "apps/bench_tactile_scene.h"
 #include "apps/bench_sensor_cost.h"
 
+#include <cctype>
+#include <cerrno>
 #include <cfloat>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
+#include "core/error.h"
 #include "sim/bullet_version.h"
 #include "sim/compression_rig.h"
 #include "sim/episode.h"
 #include "sim/scenario.h"
 #include "sim/tet_mesh_generators.h"
+
+#ifdef TWIN_HAVE_SENSORS
+#include "sensors/rig/sensor_rig_config.h"
+#endif
 
 namespace twin {
 namespace {
@@ -26,6 +34,24 @@ struct BenchOptions {
   bool tactile = false;    // also time tactile frames on the scenario's own contacts
   std::string scenario = std::string(TWIN_ASSETS_DIR) + "/scenarios/default_grasp.yaml";
 };
+
+/// A whole number in [lo, hi], written in decimal digits, or an error that says what was expected
+/// (CLI11's Range says "Value abc not in range" and lets 2.5 through to a failed conversion). The
+/// text is rewritten in plain decimal, so that CLI11's conversion (strtoll base 0) reads 010 as 10.
+CLI::Validator integerIn(long lo, long hi, const std::string& expected) {
+  return CLI::Validator(
+      [lo, hi, expected](std::string& text) -> std::string {
+        const std::size_t digits = !text.empty() && (text[0] == '+' || text[0] == '-') ? 1 : 0;
+        bool ok = text.size() > digits;
+        for (std::size_t i = digits; ok && i < text.size(); ++i) ok = std::isdigit(static_cast<unsigned char>(text[i])) != 0;
+        errno = 0;
+        const long v = ok ? std::strtol(text.c_str(), nullptr, 10) : 0;
+        if (!ok || errno == ERANGE || v < lo || v > hi) return "expected " + expected + ", got '" + text + "'";
+        text = std::to_string(v);
+        return {};
+      },
+      "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
 
 /// Bullet's own deformable defaults as PyBullet configures them: its float build's CG tolerance
 /// (SIMD_EPSILON = FLT_EPSILON), 300 iterations and the stock Neo-Hookean force (no damping
@@ -88,19 +114,37 @@ void benchGrasp(const BenchOptions& o) {
 void addBenchCommand(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand("bench", "Measure physics step cost and the default grasp's real-time factor (one core)");
-  cmd->add_option("--max-nodes", o->max_nodes, "Largest soft body in the step-cost sweep")->capture_default_str();
-  cmd->add_flag("--skip-grasp", o->skip_grasp, "Only the step-cost sweep");
+  cmd->add_option("--max-nodes", o->max_nodes,
+                  "Largest soft body in the step-cost sweep, in nodes (its smallest cube has 125: below that the "
+                  "sweep's table is left empty)")
+      ->check(integerIn(1, 1000000, "a positive integer number of nodes (at most 1000000)"))
+      ->capture_default_str();
+  cmd->add_flag("--skip-grasp", o->skip_grasp,
+                "Skip the real-time-factor run of the scenario's scripted grasp (the step-cost sweep and any "
+                "--sensors/--camera/--tactile still run)");
   cmd->add_option("--sensors", o->sensor_repeats,
                   "Also measure what the emulated sensors (and --dump) add to the scenario's wall time; N runs each")
-      ->check(CLI::Range(1, 20));
+      ->check(integerIn(1, 20, "an integer in [1, 20]"));
   cmd->add_flag("--camera", o->camera,
                 "Also time the camera frame (render + readback + D435i model) on the scenario's own scene, at every "
                 "camera period of its scripted grasp (set LP_NUM_THREADS for llvmpipe's rasteriser threads)");
   cmd->add_flag("--tactile", o->tactile,
                 "Also time the tactile frame (both pads: contact input, image and features) on the scenario's own "
                 "contacts, at every tactile period of its scripted grasp");
-  cmd->add_option("--scenario", o->scenario, "Scenario whose real-time factor is measured")->capture_default_str();
+  cmd->add_option("--scenario", o->scenario, "Scenario whose grasp is run (real-time factor, --sensors, --camera, --tactile)")
+      ->capture_default_str();
   cmd->callback([o]() {
+    // The scenario first, and its sensors section in every mode (as `twin run` checks it): a bad
+    // file is an error naming it before the sweep's minutes, even where nothing would load it.
+    try {
+      const Scenario s = loadScenario(o->scenario);
+#ifdef TWIN_HAVE_SENSORS
+      if (s.sensors) loadSensorRigSettings(*s.sensors, s.physics.step_us);
+#endif
+    } catch (const InputError& e) {
+      std::cerr << "twin bench: error: " << e.what() << std::endl;
+      throw CLI::RuntimeError(2);
+    }
     std::printf("# twin bench (Bullet %s, one thread)\n\n", bulletVersionString().c_str());
     benchStepCost(*o);
     if (!o->skip_grasp) benchGrasp(*o);

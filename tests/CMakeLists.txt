@@ -25,6 +25,11 @@ foreach(dir ${TWIN_TEST_LABEL_DIRS})
     endif()
     if(label STREQUAL "app")
       add_dependencies(${name} twin)  # these tests run the command line as a user would
+      foreach(bench twin_bench_tactile twin_bench_camera twin_bench_gl_floor)
+        if(TARGET ${bench})
+          add_dependencies(${name} ${bench})  # test_bench_cli runs the benchmarks' command lines
+        endif()
+      endforeach()
     endif()
     if(label STREQUAL "calibration")
       target_link_libraries(${name} PRIVATE twin_calibration twin_calibration_sim)

@@ -11,11 +11,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -263,53 +264,101 @@ int runOne(int frames, int width, int height, double overlap_ms, bool trim_fix, 
 
 }  // namespace
 
+namespace {
+
+constexpr const char* kUsage =
+    "usage: twin_bench_camera [--frames N] [--threads 1,2] [--width W --height H] [--overlap-ms MS]\n"
+    "                         [--no-trim-fix] [--no-cull] [--png PREFIX]\n"
+    "  --frames N       timed frames per run, a whole number in 1 .. 1000000 (default 200)\n"
+    "  --threads LIST   comma-separated LP_NUM_THREADS values, whole numbers in 0 .. 1024 (0: llvmpipe\n"
+    "                   rasterises on the calling thread); one run each (default 1,2)\n"
+    "  --width W        image width, a whole number in 16 .. 8192 (default 640)\n"
+    "  --height H       image height, a whole number in 16 .. 8192 (default 480)\n"
+    "  --overlap-ms MS  other work between begin and finish of an overlapped capture, ms >= 0 (default 12)\n"
+    "  --no-trim-fix    turn off the malloc-trim fix\n"
+    "  --no-cull        turn off back-face culling\n"
+    "  --png PREFIX     write the last frame of each run as PREFIX_lpN_{rgb,depth,sheet}.png\n"
+    "  -h, --help       this help\n";
+
+[[noreturn]] void usageError(const std::string& message) {
+  std::fprintf(stderr, "twin_bench_camera: %s\n%s", message.c_str(), kUsage);
+  std::exit(2);
+}
+
+/// `text` as a whole number in [lo, hi], or nothing.
+bool wholeNumber(const std::string& text, long lo, long hi, long& out) {
+  if (text.empty() || !(std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '-' || text[0] == '+')) return false;
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (*end != '\0' || errno == ERANGE || v < lo || v > hi) return false;
+  out = v;
+  return true;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   int frames = 200, width = 640, height = 480;
   double overlap_ms = 12;
   bool trim_fix = true;
-  std::string threads = "1,2", png;
+  std::string png;
+  std::vector<std::string> threads = {"1", "2"};
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+  }
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "%s needs a value\n", a.c_str());
-        std::exit(2);
-      }
+      if (i + 1 >= argc) usageError(a + " needs a value");
       return argv[++i];
     };
-    // A number or a usage error (std::stoi would throw past main on "abc").
-    auto number = [&]() {
+    // A whole number in [lo, hi] or a usage error that says so (no silent truncation of 2.5).
+    auto whole = [&](long lo, long hi) {
+      const std::string v = next();
+      long x = 0;
+      if (!wholeNumber(v, lo, hi, x))
+        usageError(a + ": expected a whole number in " + std::to_string(lo) + " .. " + std::to_string(hi) + ", got '" + v + "'");
+      return static_cast<int>(x);
+    };
+    if (a == "--frames") frames = whole(1, 1000000);
+    else if (a == "--width") width = whole(16, 8192);
+    else if (a == "--height") height = whole(16, 8192);
+    else if (a == "--overlap-ms") {
       const std::string v = next();
       char* end = nullptr;
       const double x = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end != '\0') {
-        std::fprintf(stderr, "%s needs a number, got '%s'\n", a.c_str(), v.c_str());
-        std::exit(2);
+      if (v.empty() || *end != '\0' || !std::isfinite(x) || !(x >= 0))
+        usageError("--overlap-ms: expected a number of milliseconds >= 0, got '" + v + "'");
+      overlap_ms = x;
+    } else if (a == "--threads") {
+      // LP_NUM_THREADS values, each passed on in plain decimal (llvmpipe reads the variable with
+      // strtol base 0, so "010" would be 8 threads labelled as 010).
+      const std::string v = next();
+      threads.clear();
+      std::size_t start = 0;
+      while (true) {
+        const std::size_t comma = v.find(',', start);
+        const std::string item = v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        long n = 0;
+        if (!wholeNumber(item, 0, 1024, n) || item[0] == '-' || item[0] == '+')
+          usageError("--threads: expected a comma-separated list of whole numbers in 0 .. 1024 (LP_NUM_THREADS "
+                     "values, e.g. 1,2), got '" + v + "'");
+        threads.push_back(std::to_string(n));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
       }
-      return x;
-    };
-    if (a == "--frames") frames = static_cast<int>(number());
-    else if (a == "--threads") threads = next();
-    else if (a == "--width") width = static_cast<int>(number());
-    else if (a == "--height") height = static_cast<int>(number());
-    else if (a == "--overlap-ms") overlap_ms = number();
-    else if (a == "--no-trim-fix") trim_fix = false;
+    } else if (a == "--no-trim-fix") trim_fix = false;
     else if (a == "--no-cull") cull = false;
     else if (a == "--png") png = next();
-    else {
-      std::fprintf(stderr, "usage: %s [--frames N] [--threads 1,2] [--width W --height H] [--overlap-ms MS] "
-                           "[--no-trim-fix] [--no-cull] [--png PREFIX]\n", argv[0]);
-      return 2;
-    }
+    else usageError("unknown argument '" + a + "'");
   }
-  if (frames < 1 || width < 16 || height < 16 || width > 8192 || height > 8192 || !(overlap_ms >= 0)) {
-    std::fprintf(stderr, "twin_bench_camera: need --frames >= 1, 16 <= --width, --height <= 8192 and --overlap-ms >= 0\n");
-    return 2;
-  }
-  std::stringstream list(threads);
-  std::string item;
   int rc = 0;
-  while (std::getline(list, item, ',')) {
+  for (const std::string& item : threads) {
     const pid_t pid = fork();
     if (pid == 0) {
       setenv("LP_NUM_THREADS", item.c_str(), 1);

@@ -10,6 +10,8 @@
 #include <GLES3/gl3.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -140,28 +142,53 @@ double floorMs(int targets, int width, int height, int triangles, int frames) {
 
 }  // namespace
 
+namespace {
+
+constexpr const char* kUsage =
+    "usage: twin_bench_gl_floor [--frames N] [--width W --height H] [--triangles T]\n"
+    "  --frames N     timed frames per target count, a whole number in 1 .. 1000000 (default 200)\n"
+    "  --width W      image width, a whole number in 1 .. 8192 (default 640)\n"
+    "  --height H     image height, a whole number in 1 .. 8192 (default 480)\n"
+    "  --triangles T  triangles over the image, a whole number in 2 .. 10000000 (default 6000)\n"
+    "  -h, --help     this help\n"
+    "llvmpipe's rasteriser threads come from the environment: LP_NUM_THREADS=1 taskset -c 1 ...\n";
+
+[[noreturn]] void usageError(const std::string& message) {
+  std::fprintf(stderr, "twin_bench_gl_floor: %s\n%s", message.c_str(), kUsage);
+  std::exit(2);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   int frames = 200, width = 640, height = 480, triangles = 6000;
-  for (int i = 1; i < argc; ++i) {
-    auto value = [&]() {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "twin_bench_gl_floor: %s needs a value\n", argv[i]);
-        std::exit(2);
-      }
-      return std::atoi(argv[++i]);
-    };
-    if (!std::strcmp(argv[i], "--frames")) frames = value();
-    else if (!std::strcmp(argv[i], "--width")) width = value();
-    else if (!std::strcmp(argv[i], "--height")) height = value();
-    else if (!std::strcmp(argv[i], "--triangles")) triangles = value();
-    else {
-      std::fprintf(stderr, "usage: twin_bench_gl_floor [--frames N] [--width W --height H] [--triangles T]\n");
-      return 2;
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      std::fputs(kUsage, stdout);
+      return 0;
     }
-  }
-  if (frames < 1 || width < 1 || height < 1 || width > 8192 || height > 8192 || triangles < 2) {
-    std::fprintf(stderr, "twin_bench_gl_floor: need frames >= 1, 1 <= width, height <= 8192, triangles >= 2\n");
-    return 2;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    // A whole number in [lo, hi] or a usage error that says so (atoi would read "abc" as 0, "2.5" as 2).
+    auto value = [&](long lo, long hi) {
+      if (i + 1 >= argc) usageError(a + " needs a value");
+      const std::string v = argv[++i];
+      char* end = nullptr;
+      errno = 0;
+      const long x = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || !(std::isdigit(static_cast<unsigned char>(v[0])) || v[0] == '-' || v[0] == '+') || *end != '\0' ||
+          errno == ERANGE || x < lo || x > hi)
+        usageError(a + ": expected a whole number in " + std::to_string(lo) + " .. " + std::to_string(hi) + ", got '" + v + "'");
+      return static_cast<int>(x);
+    };
+    if (a == "--frames") frames = value(1, 1000000);
+    else if (a == "--width") width = value(1, 8192);
+    else if (a == "--height") height = value(1, 8192);
+    else if (a == "--triangles") triangles = value(2, 10000000);
+    else if (a == "--threads")
+      usageError("unknown argument '--threads' (this benchmark takes llvmpipe's threads from LP_NUM_THREADS in the "
+                 "environment)");
+    else usageError("unknown argument '" + a + "'");
   }
   try {
     auto ctx = EglContext::create();

@@ -2,8 +2,11 @@
 // pressed 0.6 mm with a 0.2 mm shear, the same press given as its load (the rig's mode in a
 // grasp), and a frame with no contact; prints the median and
 // 90th percentile ms per frame for both pads together.
-// Usage: twin_bench_tactile [frames] [case], case one of: sphere, load, none (default: all three).
+// Usage: twin_bench_tactile [frames] [case], case one of: sphere, load, none (default: all three);
+// either may be given alone (`twin_bench_tactile sphere`: 200 frames of the sphere).
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -40,18 +43,53 @@ double pct90(std::vector<double> v) {
 
 }  // namespace
 
+namespace {
+
+constexpr const char* kUsage =
+    "usage: twin_bench_tactile [FRAMES] [CASE]\n"
+    "  FRAMES  frames per case, a whole number in 10 .. 1000000 (default 200)\n"
+    "  CASE    sphere, load or none (default: all three)\n";
+
+int usageError(const std::string& message) {
+  std::fprintf(stderr, "twin_bench_tactile: %s\n%s", message.c_str(), kUsage);
+  return 2;
+}
+
+bool isCase(const std::string& a) { return a == "sphere" || a == "load" || a == "none"; }
+
+}  // namespace
+
 int main(int argc, char** argv) {
   int frames = 200;
-  if (argc > 1) {
-    char* end = nullptr;
-    const long n = std::strtol(argv[1], &end, 10);
-    if (end == argv[1] || *end != '\0' || n < 10 || n > 1000000) {
-      std::fprintf(stderr, "usage: twin_bench_tactile [FRAMES (10 .. 1000000, default 200)] [sphere|load|none]; got '%s'\n",
-                   argv[1]);
-      return 2;
+  std::string only;  // empty: every case
+  // Positional: [FRAMES] [CASE], either one alone, in this order.
+  std::vector<std::string> args(argv + 1, argv + argc);
+  for (const std::string& a : args)
+    if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
     }
+  std::size_t pos = 0;
+  if (pos < args.size() && !isCase(args[pos])) {
+    const std::string& a = args[pos];
+    if (!a.empty() && a[0] == '-' && !(a.size() > 1 && std::isdigit(static_cast<unsigned char>(a[1]))))
+      return usageError("unknown option '" + a + "'");
+    char* end = nullptr;
+    errno = 0;
+    const long n = std::strtol(a.c_str(), &end, 10);
+    if (a.empty() || end == a.c_str() || *end != '\0' || errno == ERANGE || n < 10 || n > 1000000)
+      return usageError("expected FRAMES, a whole number in 10 .. 1000000, or a CASE (sphere, load or none), got '" + a +
+                        "'");
     frames = static_cast<int>(n);
+    ++pos;
   }
+  if (pos < args.size()) {
+    if (!isCase(args[pos]))
+      return usageError("unknown case '" + args[pos] + "' (expected sphere, load or none)");
+    only = args[pos];
+    ++pos;
+  }
+  if (pos < args.size()) return usageError("unexpected argument '" + args[pos] + "' (at most FRAMES and a CASE)");
   GelSightParams p;
   Rng rng(7);
   GelSightModel left(p, rng.substream("tactile_left"), 0), right(p, rng.substream("tactile_right"), 1);
@@ -64,12 +102,7 @@ int main(int argc, char** argv) {
   TimeUs t = 0;
   const auto name = [&](const TactileContactInput* in) { return in == &contact ? "sphere" : in == &loaded ? "sphere, as its load" : "none"; };
   const TactileContactInput* const cases[] = {&contact, &loaded, &none};
-  const std::string only = argc > 2 ? argv[2] : "";
   const auto key = [&](const TactileContactInput* in) { return in == &contact ? "sphere" : in == &loaded ? "load" : "none"; };
-  if (!only.empty() && only != "sphere" && only != "load" && only != "none") {
-    std::fprintf(stderr, "twin_bench_tactile: unknown case '%s' (expected sphere, load or none)\n", only.c_str());
-    return 2;
-  }
   for (const TactileContactInput* in : cases) {
     if (!only.empty() && only != key(in)) continue;
     std::vector<double> ms;
