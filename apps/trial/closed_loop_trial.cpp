@@ -72,8 +72,6 @@ JointStateMsg readJoints(const RobotMultibody& robot, const Vector6d& tau, TimeU
   return j;
 }
 
-constexpr TimeUs kControlPeriod_us = 2000;
-
 /// "from->to: reason", with commas replaced so the text stays one CSV cell.
 std::string transitionText(const TransitionRecord& r) {
   std::string s = std::string(graspStateName(r.from)) + "->" + graspStateName(r.to) + ": " + r.reason;
@@ -83,6 +81,17 @@ std::string transitionText(const TransitionRecord& r) {
 }
 
 }  // namespace
+
+ControllerConfig closedLoopControllerConfig(const SensorTiming& timing) {
+  ControllerConfig config;
+  // The scenario's controller timing (sensors.timing.controller and .fusion) is the controller's.
+  config.control_period_us = timing.controller_period_us;
+  config.fusion_latency_us = timing.fusion_latency_us;
+  // The controller reads its prior from the same catalog file (through its own reader: controller/
+  // cannot include sim/, whose catalog types share names with the controller's labels).
+  config.catalog_path = std::string(TWIN_ASSETS_DIR) + "/objects/catalog.yaml";
+  return config;
+}
 
 EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOptions& options, std::ostream& trace,
                                     std::ostream* progress) {
@@ -100,10 +109,7 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
   SensorRig rig(sensors, scenario.seed, sink);
   rig.start(scene);
 
-  ControllerConfig config;
-  // The controller reads its prior from the same catalog file (through its own reader: controller/
-  // cannot include sim/, whose catalog types share names with the controller's labels).
-  config.catalog_path = std::string(TWIN_ASSETS_DIR) + "/objects/catalog.yaml";
+  const ControllerConfig config = closedLoopControllerConfig(sensors.timing);
   std::unique_ptr<ControlPolicy> controller = makeController(options.method, scene.description(), config);
   GraspTask task;
   task.category = scenario.object.category.empty() ? scenario.object.name : scenario.object.category;
@@ -122,7 +128,12 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
            "ref_err_x_mm,ref_err_y_mm,ref_err_z_mm,ref_err_deg,f_ext_x_N,f_ext_y_N,f_ext_z_N,slip_score,transition\n";
 
   DelayLine<ControlCommand> command_line(sensors.timing.controller_latency_us);
-  ControlCommand active;  // zero torques and an open gripper until the first command arrives
+  // Until the first command arrives (one controller latency after the first update), the arm's own
+  // firmware holds it against gravity where it stands, as a real arm does before it is commanded;
+  // zero torques would let it sag and the F/T read the tool's weight minus the sag's jerk.
+  ControlCommand active;
+  const Vector6d hold_tau = scene.kinematics().gravityTorques(homeConfiguration());
+  for (int i = 0; i < 6; ++i) active.tau_Nm[i] = hold_tau[i];
   Vector6d tau = Vector6d::Zero();
   OutcomeMeter outcome(scene.object().centreOfMass().z());
   const TimeUs end_us = fromSeconds(options.max_duration_s);
@@ -132,7 +143,7 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
   char line[1024];
   while (world.time() < end_us && !controller->finished()) {
     const TimeUs t = world.time();
-    if (t % kControlPeriod_us == 0) {
+    if (t % config.control_period_us == 0) {
       sink.inbox.joints = readJoints(robot, tau, t);
       command_line.push(controller->update(t, sink.inbox), t);
       sink.clear();

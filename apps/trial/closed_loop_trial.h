@@ -7,6 +7,8 @@
 #include <ostream>
 #include <string>
 
+#include "controller/controller_config.h"
+#include "sensors/sensor_timing.h"
 #include "sim/episode.h"
 #include "sim/scenario.h"
 
@@ -19,6 +21,10 @@ struct ClosedLoopOptions {
   double max_duration_s = 25.0;       ///< the trial ends here if the controller has not finished
   MessageSink* dump = nullptr;        ///< also receives every delivered message (image dumps)
 };
+
+/// The controller's settings for a closed-loop trial: its period and fusion latency from the
+/// scenario's sensors.timing, its semantic prior from the shipped catalog.
+ControllerConfig closedLoopControllerConfig(const SensorTiming& timing);
 
 /// Runs the scenario's object and sensors with the chosen controller. The summary adds the
 /// method, pose_error_mm / pose_error_deg (RMS tcp tracking error against the controller's
