@@ -1,5 +1,5 @@
 #pragma once
-// Checks for numeric command-line options, with messages that say what was expected. CLI11's own
+// Checks for command-line options, with messages that say what was expected. CLI11's own
 // PositiveNumber and NonNegativeNumber are ranges up to DBL_MAX, which they print in full.
 #include <CLI/CLI.hpp>
 
@@ -30,6 +30,12 @@ inline CLI::Validator nonNegativeNumber() {
         return {};
       },
       "NONNEGATIVE");
+}
+
+/// A path that is not empty (an empty --dump or --out would silently mean "none" or ".").
+inline CLI::Validator nonEmptyPath() {
+  return CLI::Validator([](std::string& text) -> std::string { return text.empty() ? "expected a path, got an empty one" : ""; },
+                        "PATH");
 }
 
 }  // namespace twin::cli

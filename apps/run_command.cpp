@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <memory>
 
+#include "apps/cli_checks.h"
 #include "core/error.h"
 #include "sim/episode.h"
 
@@ -110,7 +111,11 @@ int run(const RunOptions& o) {
       options.max_duration_s = o.max_duration_s;
       options.dump = dump.get();
       s = runClosedLoopEpisode(scenario, options, trace, &std::cerr);
-      if (dump) std::cerr << "twin run: dumped " << dump->cameraFrames() << " camera frames and " << dump->finish() << std::endl;
+      if (dump) {
+        const std::string sheet = dump->finish();
+        std::cerr << "twin run: dumped " << dump->cameraFrames() << " camera frames, " << dump->tactileFrames()
+                  << " tactile frames, ft.csv, tactile.csv and " << sheet << std::endl;
+      }
 #else
       throw InputError("", "--method", "this build has no controller (configure with -DTWIN_WITH_CONTROLLER=ON)");
 #endif
@@ -124,7 +129,7 @@ int run(const RunOptions& o) {
       s = runScriptedEpisode(scenario, trace, &std::cerr, &rig);
       const std::string sheet = dump.finish();
       std::cerr << "twin run: dumped " << dump.cameraFrames() << " camera frames, " << dump.tactileFrames()
-                << " tactile frames, ft.csv and " << sheet << std::endl;
+                << " tactile frames, ft.csv, tactile.csv and " << sheet << std::endl;
 #else
       throw InputError("", "--dump", "this build has no sensor emulators (configure with -DTWIN_WITH_SENSORS=ON)");
 #endif
@@ -155,19 +160,25 @@ void addRunCommand(CLI::App& app) {
   auto opts = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Run one grasp trial headless and write its trace and summary");
   cmd->add_option("scenario", opts->scenario, "Scenario YAML (e.g. assets/scenarios/default_grasp.yaml)")->required();
-  cmd->add_option("--out", opts->out_dir, "Output folder for trace.csv and summary.json")->capture_default_str();
-  cmd->add_option("--method", opts->method,
+  cmd->add_option("--out", opts->out_dir, "Output folder for trace.csv and summary.json")
+      ->capture_default_str()
+      ->check(cli::nonEmptyPath());
+  CLI::Option* method = cmd->add_option("--method", opts->method,
                   "Run a grasp controller in closed loop through the emulated sensors instead of the scripted "
                   "grasp: full | no-tactile | no-semantic | impedance | vision-only")
       ->transform([](std::string m) {
         std::replace(m.begin(), m.end(), '-', '_');
         return m;
       });
-  cmd->add_option("--max-duration", opts->max_duration_s, "End a closed-loop trial here (s) if the controller has not finished")
-      ->capture_default_str();
+  cmd->add_option("--max-duration", opts->max_duration_s,
+                  "End a closed-loop trial here (s) if the controller has not finished (with --method; the scripted "
+                  "grasp's length is its phases')")
+      ->capture_default_str()
+      ->needs(method);
   cmd->add_option("--dump", opts->dump_dir,
                   "Emulate the sensors and write their images and streams here: camera RGB/depth PNGs, both "
-                  "GelSight images, ft.csv, tactile.csv and contact_sheet.png");
+                  "GelSight images, ft.csv, tactile.csv and contact_sheet.png")
+      ->check(cli::nonEmptyPath());
   cmd->callback([opts]() {
     const int rc = run(*opts);
     if (rc != 0) throw CLI::RuntimeError(rc);

@@ -273,6 +273,11 @@ TEST(TwinCommandLine, UsageErrorsExitWithTwoAndSayWhatWasExpected) {
   EXPECT_NE(out.find("scenario"), std::string::npos) << out;
   EXPECT_EQ(runTwin("run " + defaultScenario() + " --no-such-option", &out), 2) << out;
   EXPECT_EQ(runTwin("--help", &out), 0) << out;
+  // Options that would silently do nothing: an empty dump folder, a time limit without a controller.
+  EXPECT_EQ(runTwin("run " + defaultScenario() + " --dump ''", &out), 2) << out;
+  EXPECT_NE(out.find("--dump: expected a path"), std::string::npos) << out;
+  EXPECT_EQ(runTwin("run " + defaultScenario() + " --max-duration 3", &out), 2) << out;
+  EXPECT_NE(out.find("--max-duration requires --method"), std::string::npos) << out;
 }
 
 // A folder or an empty file given as the scenario is bad input (2), named, not an internal error.
