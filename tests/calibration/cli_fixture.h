@@ -22,8 +22,11 @@ struct RunResult {
   std::string out;
 };
 
-inline RunResult run(const std::string& args) {
-  const std::string cmd = std::string(TWIN_TWIN_EXE) + " " + args + " 2>&1";
+/// Runs `twin ARGS`, stdout and stderr together. With timeout_s > 0 it is stopped after that many
+/// seconds (exit code 124 then): a check that should fail at once must not run minutes.
+inline RunResult run(const std::string& args, int timeout_s = 0) {
+  const std::string prefix = timeout_s > 0 ? "timeout " + std::to_string(timeout_s) + " " : "";
+  const std::string cmd = prefix + std::string(TWIN_TWIN_EXE) + " " + args + " 2>&1";
   RunResult r;
   FILE* p = ::popen(cmd.c_str(), "r");
   if (p == nullptr) return r;

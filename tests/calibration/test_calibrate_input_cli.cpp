@@ -4,7 +4,6 @@
 // predict beyond the model's last node, and squeeze-check closures the geometry cannot take.
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -20,21 +19,6 @@ using cli_fixture::RunResult;
 using cli_fixture::run;
 
 namespace {
-
-/// Like cli_fixture::run, but stopped after `seconds` (exit code 124 then): a check that should
-/// fail at once must not run a simulation of minutes.
-RunResult runWithin(int seconds, const std::string& args) {
-  const std::string cmd = "timeout " + std::to_string(seconds) + " " + std::string(TWIN_TWIN_EXE) + " " + args + " 2>&1";
-  RunResult r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 std::string lineStartingWith(const std::string& text, const std::string& prefix) {
   std::stringstream ss(text);
@@ -125,19 +109,19 @@ TEST_F(RealData, PredictBeyondTheModelsLastNodeWarnsThatItExtrapolates) {
 }
 
 TEST(SqueezeCheckCli, AClosureBeyondTheGeometryIsRefusedAtOnce) {
-  const RunResult r = runWithin(60, "calibrate squeeze-check --radius-mm 25 --closure-mm 60");
+  const RunResult r = run("calibrate squeeze-check --radius-mm 25 --closure-mm 60", 60);
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find("--closure-mm"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("10.0 mm"), std::string::npos) << r.out;  // 20 % of the 50 mm diameter
 }
 
 TEST(SqueezeCheckCli, TheHeaderNamesTheClosingRateAndTheDensity) {
-  RunResult r = runWithin(300, "calibrate squeeze-check --closure-mm 0.6");
+  RunResult r = run("calibrate squeeze-check --closure-mm 0.6", 300);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const std::string header = lineStartingWith(r.out, "# R ");
   EXPECT_NE(header.find("density 4000 kg/m^3"), std::string::npos) << r.out;
   EXPECT_NE(header.find("closing at 10 mm/s"), std::string::npos) << r.out;
-  r = runWithin(300, "calibrate squeeze-check --closure-mm 0.6 --rate-mm-s 20 --density 1000");
+  r = run("calibrate squeeze-check --closure-mm 0.6 --rate-mm-s 20 --density 1000", 300);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(lineStartingWith(r.out, "# R ").find("density 1000 kg/m^3, closing at 20 mm/s"), std::string::npos) << r.out;
 }

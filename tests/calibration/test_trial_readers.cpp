@@ -13,28 +13,17 @@
 #include "calibration/synthetic_trials.h"
 #include "calibration/trial_log_format.h"
 #include "core/error.h"
+#include "temp_dir.h"
 
 namespace cal = twin::calibration;
 namespace fs = std::filesystem;
 
 namespace {
 
-class TempDir {
+// Each test's scratch folder.
+class TempDir : public cal_test::TempDir {
  public:
-  TempDir() : path_(fs::temp_directory_path() / ("twin_cal_readers_" + std::to_string(::getpid()))) {
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = path_ / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  std::string path() const { return path_.string(); }
-
- private:
-  fs::path path_;
+  TempDir() : cal_test::TempDir("twin_cal_readers") {}
 };
 
 /// Runs `f`, expects an InputError, returns its message.
