@@ -1,5 +1,7 @@
 #include "sensors/camera_config.h"
 
+#include <sstream>
+
 #include <cmath>
 
 #include "sensors/mesh_renderer.h"
@@ -46,6 +48,8 @@ CameraSettings loadCameraSettings(const ConfigNode& node) {
 
   if (node.has("position_m") != node.has("look_at_m"))
     node.fail(node.has("position_m") ? "look_at_m" : "position_m", "position_m and look_at_m come together");
+  if (node.has("up") && !node.has("position_m"))
+    node.fail("up", "orients a camera placed with position_m and look_at_m; give those too (the default pose has its own up)");
   if (node.has("position_m")) {
     const Eigen::Vector3d eye = vec3(node.vector("position_m", 3));
     const Eigen::Vector3d target = vec3(node.vector("look_at_m", 3));
@@ -75,7 +79,14 @@ CameraSettings loadCameraSettings(const ConfigNode& node) {
     m.edge_band_px = static_cast<int>(d->integer("edge_band_px", m.edge_band_px, 0, 16));
     m.dark_return_lo = d->numberIn("dark_return_lo", m.dark_return_lo, 0.0, 1.0);
     m.dark_return_hi = d->numberIn("dark_return_hi", m.dark_return_hi, 0.0, 1.0);
-    if (m.dark_return_hi <= m.dark_return_lo) d->fail("dark_return_hi", "must exceed dark_return_lo");
+    if (m.dark_return_hi <= m.dark_return_lo) {
+      // Blame the key the user wrote: with only one of the two given, the other is the default.
+      const bool only_lo = d->has("dark_return_lo") && !d->has("dark_return_hi");
+      std::ostringstream msg;
+      msg << "dark_return_hi (" << m.dark_return_hi << (only_lo ? ", the default" : "") << ") must exceed dark_return_lo ("
+          << m.dark_return_lo << ")";
+      d->fail(only_lo ? "dark_return_lo" : "dark_return_hi", msg.str());
+    }
     m.specular_threshold = d->numberIn("specular_threshold", m.specular_threshold, 0.0, 1.0);
     m.specular_mirror_deg = d->numberIn("specular_mirror_deg", m.specular_mirror_deg, 0.0, 90.0);
     m.specular_grazing_deg = d->numberIn("specular_grazing_deg", m.specular_grazing_deg, 0.0, 90.0);

@@ -1,6 +1,7 @@
 #include "sensors/tactile_config.h"
 
 #include <cmath>
+#include <sstream>
 
 #include "core/error.h"
 
@@ -63,9 +64,17 @@ GelSightParams loadGelSightParams(const ConfigNode& node) {
       n->fail("ambient", "must be below diffuse * sin(light_elevation_deg) = " + std::to_string(o.diffuse * s) +
                              " for the depth inversion to be unique, found " + std::to_string(o.ambient));
   }
-  if (p.gel.thickness_mm >= p.optics.light_distance_mm)
-    throw InputError(node.file(), node.fieldPath("gel.thickness_mm"),
-                     "must be below optics.light_distance_mm (" + std::to_string(p.optics.light_distance_mm) + ")");
+  if (p.gel.thickness_mm >= p.optics.light_distance_mm) {
+    // Blame what the user wrote (the gel's thickness unless only the LED distance was given), with
+    // both values.
+    const auto gel = node.optionalMap("gel");
+    const bool gel_given = gel && gel->has("thickness_mm");
+    std::ostringstream msg;
+    msg << "the gel's thickness (gel.thickness_mm " << p.gel.thickness_mm << ") must be below the LEDs' distance "
+        << "(optics.light_distance_mm " << p.optics.light_distance_mm << ")";
+    if (gel_given) gel->fail("thickness_mm", msg.str());
+    node.map("optics").fail("light_distance_mm", msg.str());
+  }
   if (const auto n = node.optionalMap("pipeline")) {
     n->allowOnly({"contact_threshold_dn", "min_contact_area_mm2", "dark_ratio", "marker_search_radius_mm",
                   "slip_abs_tol_mm", "slip_rel_tol", "normal_force_k_N_per_mm3"});

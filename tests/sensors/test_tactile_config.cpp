@@ -53,6 +53,11 @@ TEST(TactileConfig, ClearErrors) {
   EXPECT_NE(m.find("degradation.led_intensity"), std::string::npos) << m;
   m = errorOf("gel: {thickness_mm: 12}\n");
   EXPECT_NE(m.find("light_distance_mm"), std::string::npos) << m;
+  EXPECT_NE(m.find("field 'gel.thickness_mm'"), std::string::npos) << m;  // what the user wrote, with its line
+  EXPECT_NE(m.find("gel.thickness_mm 12)"), std::string::npos) << m;
+  EXPECT_NE(m.find("(line 1)"), std::string::npos) << m;
+  m = errorOf("optics: {light_distance_mm: 3}\n");  // the default 4 mm gel, the LEDs moved in
+  EXPECT_NE(m.find("field 'optics.light_distance_mm'"), std::string::npos) << m;
   m = errorOf("camera: {}\n");
   EXPECT_NE(m.find("unknown key"), std::string::npos) << m;
   EXPECT_EQ(errorOf("{}\n"), "");
