@@ -3,15 +3,13 @@
 #include "apps/bench_tactile_scene.h"
 #include "apps/bench_sensor_cost.h"
 
-#include <cctype>
-#include <cerrno>
 #include <cfloat>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
+#include "apps/cli_checks.h"
 #include "core/error.h"
 #include "sim/bullet_version.h"
 #include "sim/compression_rig.h"
@@ -34,24 +32,6 @@ struct BenchOptions {
   bool tactile = false;    // also time tactile frames on the scenario's own contacts
   std::string scenario = std::string(TWIN_ASSETS_DIR) + "/scenarios/default_grasp.yaml";
 };
-
-/// A whole number in [lo, hi], written in decimal digits, or an error that says what was expected
-/// (CLI11's Range says "Value abc not in range" and lets 2.5 through to a failed conversion). The
-/// text is rewritten in plain decimal, so that CLI11's conversion (strtoll base 0) reads 010 as 10.
-CLI::Validator integerIn(long lo, long hi, const std::string& expected) {
-  return CLI::Validator(
-      [lo, hi, expected](std::string& text) -> std::string {
-        const std::size_t digits = !text.empty() && (text[0] == '+' || text[0] == '-') ? 1 : 0;
-        bool ok = text.size() > digits;
-        for (std::size_t i = digits; ok && i < text.size(); ++i) ok = std::isdigit(static_cast<unsigned char>(text[i])) != 0;
-        errno = 0;
-        const long v = ok ? std::strtol(text.c_str(), nullptr, 10) : 0;
-        if (!ok || errno == ERANGE || v < lo || v > hi) return "expected " + expected + ", got '" + text + "'";
-        text = std::to_string(v);
-        return {};
-      },
-      "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-}
 
 /// Bullet's own deformable defaults as PyBullet configures them: its float build's CG tolerance
 /// (SIMD_EPSILON = FLT_EPSILON), 300 iterations and the stock Neo-Hookean force (no damping
@@ -117,14 +97,14 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_option("--max-nodes", o->max_nodes,
                   "Largest soft body in the step-cost sweep, in nodes (its smallest cube has 125: below that the "
                   "sweep's table is left empty)")
-      ->check(integerIn(1, 1000000, "a positive integer number of nodes (at most 1000000)"))
+      ->check(cli::integerIn(1, 1000000, "a positive integer number of nodes (at most 1000000)"))
       ->capture_default_str();
   cmd->add_flag("--skip-grasp", o->skip_grasp,
                 "Skip the real-time-factor run of the scenario's scripted grasp (the step-cost sweep and any "
                 "--sensors/--camera/--tactile still run)");
   cmd->add_option("--sensors", o->sensor_repeats,
                   "Also measure what the emulated sensors (and --dump) add to the scenario's wall time; N runs each")
-      ->check(integerIn(1, 20, "an integer in [1, 20]"));
+      ->check(cli::integerIn(1, 20, "an integer in [1, 20]"));
   cmd->add_flag("--camera", o->camera,
                 "Also time the camera frame (render + readback + D435i model) on the scenario's own scene, at every "
                 "camera period of its scripted grasp (set LP_NUM_THREADS for llvmpipe's rasteriser threads)");
