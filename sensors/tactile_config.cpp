@@ -1,6 +1,7 @@
 #include "sensors/tactile_config.h"
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "core/error.h"
@@ -12,9 +13,11 @@ Eigen::Vector3d vec3(const ConfigNode& n, const char* key, const Eigen::Vector3d
   if (!n.has(key)) return fallback;
   const auto v = n.vector(key, 3);
   for (int i = 0; i < 3; ++i)
-    if (v[i] < lo || v[i] > hi)
-      n.fail(key, "element " + std::to_string(i) + ": expected a number in [" + std::to_string(lo) + ", " +
-                      std::to_string(hi) + "], found " + std::to_string(v[i]));
+    if (v[i] < lo || v[i] > hi) {
+      std::ostringstream m;
+      m << std::setprecision(10) << "element " << i << ": expected a number in [" << lo << ", " << hi << "], found " << v[i];
+      n.fail(key, m.str());
+    }
   return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
@@ -60,9 +63,12 @@ GelSightParams loadGelSightParams(const ConfigNode& node) {
     o.marker_darkness = n->numberIn("marker_darkness", o.marker_darkness, 0.0, 1.0);
     o.noise_sigma_dn = n->numberIn("noise_sigma_dn", o.noise_sigma_dn, 0.0, 50.0);
     const double s = std::sin(o.light_elevation_deg * M_PI / 180.0);
-    if (o.ambient >= o.diffuse * s)
-      n->fail("ambient", "must be below diffuse * sin(light_elevation_deg) = " + std::to_string(o.diffuse * s) +
-                             " for the depth inversion to be unique, found " + std::to_string(o.ambient));
+    if (o.ambient >= o.diffuse * s) {
+      std::ostringstream m;
+      m << "must be below diffuse * sin(light_elevation_deg) = " << o.diffuse * s
+        << " for the depth inversion to be unique, found " << o.ambient;
+      n->fail("ambient", m.str());
+    }
   }
   if (p.gel.thickness_mm >= p.optics.light_distance_mm) {
     // Blame what the user wrote (the gel's thickness unless only the LED distance was given), with

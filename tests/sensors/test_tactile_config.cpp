@@ -49,6 +49,8 @@ TEST(TactileConfig, ClearErrors) {
   EXPECT_NE(m.find("must be even"), std::string::npos) << m;
   m = errorOf("optics: {ambient: 0.6}\n");
   EXPECT_NE(m.find("depth inversion"), std::string::npos) << m;
+  m = errorOf("degradation: {led_intensity: [1, 2.1, 1]}\n");
+  EXPECT_NE(m.find("element 1: expected a number in [0, 2], found 2.1"), std::string::npos) << m;
   m = errorOf("degradation: {led_intensity: [1, 1]}\n");
   EXPECT_NE(m.find("degradation.led_intensity"), std::string::npos) << m;
   m = errorOf("gel: {thickness_mm: 12}\n");
