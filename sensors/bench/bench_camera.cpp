@@ -11,8 +11,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "sensors/bench/bench_args.h"
 #include "sensors/depth_preview.h"
 #include "sensors/png_writer.h"
 #include "sensors/rgbd_camera.h"
@@ -262,10 +261,6 @@ int runOne(int frames, int width, int height, double overlap_ms, bool trim_fix, 
   return 0;
 }
 
-}  // namespace
-
-namespace {
-
 constexpr const char* kUsage =
     "usage: twin_bench_camera [--frames N] [--threads 1,2] [--width W --height H] [--overlap-ms MS]\n"
     "                         [--no-trim-fix] [--no-cull] [--png PREFIX]\n"
@@ -285,16 +280,6 @@ constexpr const char* kUsage =
   std::exit(2);
 }
 
-/// `text` as a whole number in [lo, hi], or nothing.
-bool wholeNumber(const std::string& text, long lo, long hi, long& out) {
-  if (text.empty() || !(std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '-' || text[0] == '+')) return false;
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (*end != '\0' || errno == ERANGE || v < lo || v > hi) return false;
-  out = v;
-  return true;
-}
 
 }  // namespace
 
@@ -321,7 +306,7 @@ int main(int argc, char** argv) {
     auto whole = [&](long lo, long hi) {
       const std::string v = next();
       long x = 0;
-      if (!wholeNumber(v, lo, hi, x))
+      if (!twin::bench::parseWholeNumber(v, lo, hi, x))
         usageError(a + ": expected a whole number in " + std::to_string(lo) + " .. " + std::to_string(hi) + ", got '" + v + "'");
       return static_cast<int>(x);
     };
@@ -345,7 +330,7 @@ int main(int argc, char** argv) {
         const std::size_t comma = v.find(',', start);
         const std::string item = v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
         long n = 0;
-        if (!wholeNumber(item, 0, 1024, n) || item[0] == '-' || item[0] == '+')
+        if (!twin::bench::parseWholeNumber(item, 0, 1024, n) || item[0] == '-' || item[0] == '+')
           usageError("--threads: expected a comma-separated list of whole numbers in 0 .. 1024 (LP_NUM_THREADS "
                      "values, e.g. 1,2), got '" + v + "'");
         threads.push_back(std::to_string(n));

@@ -10,8 +10,6 @@
 #include <GLES3/gl3.h>
 
 #include <algorithm>
-#include <cctype>
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "sensors/bench/bench_args.h"
 #include "sensors/egl_context.h"
 
 using namespace twin::sensors;
@@ -169,15 +168,12 @@ int main(int argc, char** argv) {
     }
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    // A whole number in [lo, hi] or a usage error that says so (atoi would read "abc" as 0, "2.5" as 2).
+    // A whole number in [lo, hi] or a usage error that says so.
     auto value = [&](long lo, long hi) {
       if (i + 1 >= argc) usageError(a + " needs a value");
       const std::string v = argv[++i];
-      char* end = nullptr;
-      errno = 0;
-      const long x = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || !(std::isdigit(static_cast<unsigned char>(v[0])) || v[0] == '-' || v[0] == '+') || *end != '\0' ||
-          errno == ERANGE || x < lo || x > hi)
+      long x = 0;
+      if (!twin::bench::parseWholeNumber(v, lo, hi, x))
         usageError(a + ": expected a whole number in " + std::to_string(lo) + " .. " + std::to_string(hi) + ", got '" + v + "'");
       return static_cast<int>(x);
     };

@@ -6,14 +6,13 @@
 // either may be given alone (`twin_bench_tactile sphere`: 200 frames of the sphere).
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "sensors/bench/bench_args.h"
 #include "sensors/gelsight_model.h"
 
 using namespace twin;
@@ -74,10 +73,8 @@ int main(int argc, char** argv) {
     const std::string& a = args[pos];
     if (!a.empty() && a[0] == '-' && !(a.size() > 1 && std::isdigit(static_cast<unsigned char>(a[1]))))
       return usageError("unknown option '" + a + "'");
-    char* end = nullptr;
-    errno = 0;
-    const long n = std::strtol(a.c_str(), &end, 10);
-    if (a.empty() || end == a.c_str() || *end != '\0' || errno == ERANGE || n < 10 || n > 1000000)
+    long n = 0;
+    if (!twin::bench::parseWholeNumber(a, 10, 1000000, n))
       return usageError("expected FRAMES, a whole number in 10 .. 1000000, or a CASE (sphere, load or none), got '" + a +
                         "'");
     frames = static_cast<int>(n);
