@@ -90,6 +90,10 @@ int run(const RunOptions& o) {
     // a mistake in it is an error even in a run that does not emulate the sensors.
     const SensorRigSettings sensors = scenario.sensors ? loadSensorRigSettings(*scenario.sensors, scenario.physics.step_us)
                                                        : defaultSensorRigSettings();
+#ifdef TWIN_HAVE_CONTROLLER
+    // So is the controller section, which only a closed-loop run uses.
+    if (scenario.controller) (void)closedLoopControllerConfig(sensors.timing, scenario.controller);
+#endif
 #endif
     if (!o.dump_dir.empty()) warnAboutEarlierDump(o.dump_dir);
     if (!std::filesystem::exists(o.out_dir)) made_out = o.out_dir;

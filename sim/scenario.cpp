@@ -121,7 +121,7 @@ double Scenario::durationSeconds() const {
 Scenario parseScenario(const ConfigNode& root) {
   Scenario s;
   s.source_file = root.file();
-  root.allowOnly({"name", "seed", "physics", "robot", "table", "object", "grasp", "sensors", "output"});
+  root.allowOnly({"name", "seed", "physics", "robot", "table", "object", "grasp", "sensors", "controller", "output"});
   // Unnamed, a scenario is called after its file, not after the default scenario.
   const std::string stem = std::filesystem::path(root.file()).stem().string();
   s.name = root.text("name", stem.empty() ? s.name : stem);
@@ -144,6 +144,7 @@ Scenario parseScenario(const ConfigNode& root) {
   if (auto o = root.optionalMap("object")) s.object = parseObject(*o);
   if (auto g = root.optionalMap("grasp")) s.grasp = parseGrasp(*g);
   s.sensors = root.optionalMap("sensors");
+  s.controller = root.optionalMap("controller");
   if (auto out = root.optionalMap("output")) {
     out->allowOnly({"trace_rate_hz"});
     s.trace_rate_hz = out->numberIn("trace_rate_hz", s.trace_rate_hz, 1.0, 2000.0);

@@ -65,6 +65,9 @@ struct Scenario {
   /// The `sensors:` section, parsed by the sensor rig (sensors/rig/sensor_rig_config.h) when the
   /// sensors are emulated; sim/ does not know the sensor models.
   std::optional<ConfigNode> sensors;
+  /// The `controller:` section: settings of the closed-loop controller (`twin run --method`),
+  /// parsed by the trial runner (apps/trial/closed_loop_trial.h); sim/ does not know the controller.
+  std::optional<ConfigNode> controller;
   /// Episode length implied by the plan (s).
   double durationSeconds() const;
 };

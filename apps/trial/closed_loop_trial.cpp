@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 
 #include "controller/adaptive_grasp_controller.h"
@@ -82,14 +83,24 @@ std::string transitionText(const TransitionRecord& r) {
 
 }  // namespace
 
-ControllerConfig closedLoopControllerConfig(const SensorTiming& timing) {
+ControllerConfig closedLoopControllerConfig(const SensorTiming& timing, const std::optional<ConfigNode>& section) {
   ControllerConfig config;
+  if (section) {
+    // One place for each delay of the 41.5 ms budget: the fusion's is in the sensors' timing.
+    if (section->has("fusion_latency_ms"))
+      section->fail("fusion_latency_ms", "in a scenario the fusion latency is sensors.timing.fusion.latency_ms");
+    config = loadControllerConfig(*section);
+    // Files named in the section are found beside the scenario, as its other paths are.
+    const std::filesystem::path folder = std::filesystem::path(section->file()).parent_path();
+    for (std::string* path : {&config.catalog_path, &config.annotation_path})
+      if (!path->empty() && std::filesystem::path(*path).is_relative()) *path = (folder / *path).string();
+  }
   // The scenario's controller timing (sensors.timing.controller and .fusion) is the controller's.
   config.control_period_us = timing.controller_period_us;
   config.fusion_latency_us = timing.fusion_latency_us;
-  // The controller reads its prior from the same catalog file (through its own reader: controller/
-  // cannot include sim/, whose catalog types share names with the controller's labels).
-  config.catalog_path = std::string(TWIN_ASSETS_DIR) + "/objects/catalog.yaml";
+  // The controller reads its prior from the same catalog file as the simulator (through its own
+  // reader: controller/ cannot include sim/, whose catalog types share names with its labels).
+  if (config.catalog_path.empty()) config.catalog_path = std::string(TWIN_ASSETS_DIR) + "/objects/catalog.yaml";
   return config;
 }
 
@@ -109,7 +120,7 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
   SensorRig rig(sensors, scenario.seed, sink);
   rig.start(scene);
 
-  const ControllerConfig config = closedLoopControllerConfig(sensors.timing);
+  const ControllerConfig config = closedLoopControllerConfig(sensors.timing, scenario.controller);
   std::unique_ptr<ControlPolicy> controller = makeController(options.method, scene.description(), config);
   GraspTask task;
   task.category = scenario.object.category.empty() ? scenario.object.name : scenario.object.category;

@@ -4,10 +4,12 @@
 // every 2 ms the controller updates on what was delivered, and its command reaches the actuators
 // after the controller latency (3.5 ms). The controller sees sensor messages and its task only;
 // the evaluator (OutcomeMeter) alone sees ground truth.
+#include <optional>
 #include <ostream>
 #include <string>
 
 #include "controller/controller_config.h"
+#include "core/config.h"
 #include "sensors/sensor_timing.h"
 #include "sim/episode.h"
 #include "sim/scenario.h"
@@ -22,9 +24,13 @@ struct ClosedLoopOptions {
   MessageSink* dump = nullptr;        ///< also receives every delivered message (image dumps)
 };
 
-/// The controller's settings for a closed-loop trial: its period and fusion latency from the
-/// scenario's sensors.timing, its semantic prior from the shipped catalog.
-ControllerConfig closedLoopControllerConfig(const SensorTiming& timing);
+/// The controller's settings for a closed-loop trial: the scenario's `controller:` section if it has
+/// one (loadControllerConfig's keys, docs/controller.md; relative files against the scenario's
+/// folder; not fusion_latency_ms, which is sensors.timing.fusion.latency_ms), its period and fusion
+/// latency from sensors.timing, and its semantic prior from the shipped catalog unless the section
+/// names another. InputError (file, field, line) for a bad section.
+ControllerConfig closedLoopControllerConfig(const SensorTiming& timing,
+                                            const std::optional<ConfigNode>& section = std::nullopt);
 
 /// Runs the scenario's object and sensors with the chosen controller. The summary adds the
 /// method, pose_error_mm / pose_error_deg (RMS tcp tracking error against the controller's

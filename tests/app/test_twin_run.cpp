@@ -263,6 +263,18 @@ TEST(TwinRun, DumpWritesEverySensorsImagesAndStreams) {
   fs::remove_all(dir);
 }
 
+// The controller section is checked in every run, like the sensors section: a typo there is an
+// error before anything is written, also in a scripted run that would not use it.
+TEST(TwinRun, ControllerSectionIsCheckedInEveryRun) {
+  const fs::path dir = freshDir("twin_controller_section");
+  std::ofstream(dir / "c.yaml") << "name: c\ncontroller:\n  slip_gian: 0.5\n";
+  std::string out;
+  EXPECT_EQ(runTwin("run " + (dir / "c.yaml").string() + " --out " + (dir / "o").string(), &out), 2) << out;
+  EXPECT_NE(out.find("field 'controller.slip_gian'"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "o"));
+  fs::remove_all(dir);
+}
+
 // Usage errors are bad input, exit 2 as the README says (CLI11 alone would give 105, 106, ...), and
 // the message says what was expected; --help is not an error.
 TEST(TwinCommandLine, UsageErrorsExitWithTwoAndSayWhatWasExpected) {

@@ -1,0 +1,72 @@
+// A scenario's `controller:` section sets the closed-loop controller (loadControllerConfig's keys):
+// its values reach the controller's config, its files are found beside the scenario, a mistake is
+// an error naming the file, the field and the line, and the fusion latency has one home
+// (sensors.timing.fusion.latency_ms), not two.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "apps/trial/closed_loop_trial.h"
+#include "core/config.h"
+#include "core/error.h"
+#include "sim/scenario.h"
+
+using namespace twin;
+
+namespace {
+
+Scenario scenarioWith(const std::string& yaml) {
+  return parseScenario(ConfigNode::loadString("name: c\n" + yaml, "/data/trials/scn.yaml"));
+}
+
+std::string errorOf(const std::string& yaml) {
+  try {
+    const Scenario s = scenarioWith(yaml);
+    closedLoopControllerConfig(SensorTiming{}, s.controller);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(ScenarioControllerSection, ValuesReachTheControllerConfig) {
+  const Scenario s = scenarioWith("controller:\n  slip_gain: 0.5\n  perception_frames: 5\n  regrasp: false\n");
+  SensorTiming t;
+  t.fusion_latency_us = 12'000;
+  const ControllerConfig c = closedLoopControllerConfig(t, s.controller);
+  EXPECT_DOUBLE_EQ(c.grip.slip_gain, 0.5);
+  EXPECT_EQ(c.perception_frames, 5);
+  EXPECT_FALSE(c.state_machine.regrasp_enabled);
+  EXPECT_EQ(c.fusion_latency_us, 12'000);  // from the sensors' timing
+  EXPECT_NE(c.catalog_path.find("assets/objects/catalog.yaml"), std::string::npos) << c.catalog_path;
+  // Without a section: the defaults, which the section's own defaults equal.
+  const ControllerConfig d = closedLoopControllerConfig(SensorTiming{});
+  const ControllerConfig e = closedLoopControllerConfig(SensorTiming{}, scenarioWith("controller:\n  regrasp: true\n").controller);
+  EXPECT_EQ(d.perception_frames, e.perception_frames);
+  EXPECT_DOUBLE_EQ(d.grip.slip_gain, e.grip.slip_gain);
+  EXPECT_EQ(d.fusion_period_us, e.fusion_period_us);
+  EXPECT_EQ(d.catalog_path, e.catalog_path);
+}
+
+TEST(ScenarioControllerSection, RelativeFilesAreFoundBesideTheScenario) {
+  const Scenario s = scenarioWith("controller:\n  catalog: my_catalog.yaml\n  annotations: /abs/notes.yaml\n");
+  const ControllerConfig c = closedLoopControllerConfig(SensorTiming{}, s.controller);
+  EXPECT_EQ(c.catalog_path, "/data/trials/my_catalog.yaml");
+  EXPECT_EQ(c.annotation_path, "/abs/notes.yaml");
+}
+
+TEST(ScenarioControllerSection, MistakesNameTheFileFieldAndLine) {
+  std::string m = errorOf("controller:\n  slip_gian: 0.5\n");
+  EXPECT_NE(m.find("scn.yaml: field 'controller.slip_gian'"), std::string::npos) << m;
+  EXPECT_NE(m.find("unknown key"), std::string::npos) << m;
+  EXPECT_NE(m.find("line 3"), std::string::npos) << m;
+  m = errorOf("controller:\n  slip_gain: 50\n");
+  EXPECT_NE(m.find("controller.slip_gain"), std::string::npos) << m;
+  EXPECT_NE(m.find("[0, 10]"), std::string::npos) << m;
+  m = errorOf("controller:\n  fusion_latency_ms: 20\n");
+  EXPECT_NE(m.find("controller.fusion_latency_ms"), std::string::npos) << m;
+  EXPECT_NE(m.find("sensors.timing.fusion.latency_ms"), std::string::npos) << m;
+  EXPECT_EQ(errorOf("controller:\n  slip_gain: 0.5\n"), "");
+}
