@@ -141,7 +141,7 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
   DelayLine<ControlCommand> command_line(sensors.timing.controller_latency_us);
   // Until the first command arrives (one controller latency after the first update), the arm's own
   // firmware holds it against gravity where it stands, as a real arm does before it is commanded;
-  // zero torques would let it sag and the F/T read the tool's weight minus the sag's jerk.
+  // under zero torques it would fall, and the F/T would read a falling tool (near 0 N), not its weight.
   ControlCommand active;
   const Vector6d hold_tau = scene.kinematics().gravityTorques(homeConfiguration());
   for (int i = 0; i < 6; ++i) active.tau_Nm[i] = hold_tau[i];
