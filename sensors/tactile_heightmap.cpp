@@ -9,16 +9,40 @@
 namespace twin {
 namespace {
 
-// dst[t] += k src[t]: one tap of the spreading blur over a row segment.
+// dst[t] = sum_j k[j] src_j[t] over j = 0 .. taps - 1, added in that order for each t (the value a
+// zeroed row gets from one tap after another: the taps are products of non-negative values, never
+// -0), with src_j = rows[j]. kConvolveBlock outputs at a time stay in registers through all the
+// taps (four independent vectors, so the additions do not wait on each other), and a row is done
+// in whole blocks: t runs up to n rounded up to a block, so the caller gives that much room to
+// read and write (what lies past n is computed and not used).
+constexpr int kConvolveBlock = 32;
+int roundUpToBlock(int n) { return (n + kConvolveBlock - 1) / kConvolveBlock * kConvolveBlock; }
+
+// Eight floats in a vector register (two on the SSE2 baseline), at any float address. Written as GCC
+// vector types: left to itself, the vectoriser kept 32 accumulators in memory and added one float at
+// a time.
+using Float8 = float __attribute__((vector_size(32), aligned(4), __may_alias__));
+
 TWIN_VECTOR_CLONES
-void addTap(float* __restrict dst, const float* __restrict src, float k, int n) {
-  for (int t = 0; t < n; ++t) dst[t] += k * src[t];
-}
-// dst[t] = k src[t]: the first tap, the same value as added to a zeroed row (0 + x = x; the taps
-// are products of non-negative values, never -0), without zeroing it first.
-TWIN_VECTOR_CLONES
-void firstTap(float* __restrict dst, const float* __restrict src, float k, int n) {
-  for (int t = 0; t < n; ++t) dst[t] = k * src[t];
+void convolveRows(const float* const* rows, const float* k, int taps, int n, float* __restrict dst) {
+  static_assert(kConvolveBlock == 32, "four vectors of eight");
+  for (int t = 0; t < n; t += kConvolveBlock) {
+    const Float8* r0 = reinterpret_cast<const Float8*>(rows[0] + t);
+    Float8 a0 = k[0] * r0[0], a1 = k[0] * r0[1], a2 = k[0] * r0[2], a3 = k[0] * r0[3];
+    for (int j = 1; j < taps; ++j) {
+      const float kj = k[j];
+      const Float8* rj = reinterpret_cast<const Float8*>(rows[j] + t);
+      a0 += kj * rj[0];
+      a1 += kj * rj[1];
+      a2 += kj * rj[2];
+      a3 += kj * rj[3];
+    }
+    Float8* out = reinterpret_cast<Float8*>(dst + t);
+    out[0] = a0;
+    out[1] = a1;
+    out[2] = a2;
+    out[3] = a3;
+  }
 }
 
 // One triangle in pixel coordinates, with what its pixels need.
@@ -198,25 +222,35 @@ PixelBox gaussianBlur(std::vector<float>& img, int W, int H, double sigma_px, co
   // The input support is `out` grown once more: values outside `out` are read (they are the
   // image's own content), so a blur of a sub-rectangle equals the full-image blur inside it.
   const PixelBox src = out.grown(rr, W, H);
-  if (static_cast<int>(scratch.size()) < W * H) scratch.resize(W * H);
+  // scratch: the horizontal pass's output (W x H, with room for whole blocks (convolveRows) past
+  // the last row), then one padded source row and one output row. Zeros at first, so that what is
+  // computed past a segment's end, and not used, is finite.
+  const int n_out = out.u1 - out.u0 + 1, n_blocks = roundUpToBlock(n_out), taps = 2 * rr + 1;
+  const std::size_t plane = static_cast<std::size_t>(W) * H + kConvolveBlock;
+  const std::size_t pad_room = static_cast<std::size_t>(roundUpToBlock(W)) + 2 * 31;
+  if (scratch.size() < plane + 2 * pad_room) scratch.assign(plane + 2 * pad_room, 0.f);
+  float* pad = scratch.data() + plane;
+  float* row_out = pad + pad_room;
   // Horizontal pass over the rows that the vertical pass will read. Each row segment is copied
-  // with its border replicated first, so the tap loops run without index clamping (and vectorise).
-  const int n_out = out.u1 - out.u0 + 1;
-  std::vector<float> padded(static_cast<std::size_t>(n_out) + 2 * rr);
-  float* pad = padded.data();
+  // with its border replicated first, so the tap loops run without index clamping.
+  const float* rows[64];
+  for (int j = 0; j < taps; ++j) rows[j] = pad + j;  // tap j reads the segment shifted by j
+  const int first_col = out.u0 - rr, n_src = n_out + 2 * rr;  // pad[t] is column first_col + t
+  const int t_in0 = std::max(0, -first_col), t_in1 = std::min(n_src, W - first_col);  // columns inside the image
   for (int v = src.v0; v <= src.v1; ++v) {
     const float* row = img.data() + v * W;
-    for (int t = 0; t < n_out + 2 * rr; ++t) pad[t] = row[std::clamp(out.u0 - rr + t, 0, W - 1)];
-    float* dst = scratch.data() + v * W + out.u0;
-    firstTap(dst, pad, k[0], n_out);
-    for (int j = 1; j <= 2 * rr; ++j) addTap(dst, pad + j, k[j], n_out);
+    std::fill(pad, pad + t_in0, row[0]);
+    std::copy(row + first_col + t_in0, row + first_col + t_in1, pad + t_in0);
+    std::fill(pad + t_in1, pad + n_src, row[W - 1]);
+    // Written past the segment's end too, into columns of this row (or the room past the last)
+    // that the vertical pass computes with and then drops.
+    convolveRows(rows, k, taps, n_blocks, scratch.data() + v * W + out.u0);
   }
-  // Vertical pass, row by row: each tap adds a whole scratch row segment (rows clamped to src).
+  // Vertical pass, row by row: tap j reads scratch row v - rr + j (rows clamped to src).
   for (int v = out.v0; v <= out.v1; ++v) {
-    float* dst = img.data() + v * W + out.u0;
-    firstTap(dst, scratch.data() + std::clamp(v - rr, src.v0, src.v1) * W + out.u0, k[0], n_out);
-    for (int j = -rr + 1; j <= rr; ++j)
-      addTap(dst, scratch.data() + std::clamp(v + j, src.v0, src.v1) * W + out.u0, k[j + rr], n_out);
+    for (int j = 0; j < taps; ++j) rows[j] = scratch.data() + std::clamp(v - rr + j, src.v0, src.v1) * W + out.u0;
+    convolveRows(rows, k, taps, n_blocks, row_out);
+    std::copy_n(row_out, n_out, img.data() + v * W + out.u0);
   }
   return out;
 }
