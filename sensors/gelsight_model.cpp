@@ -234,6 +234,34 @@ void GelSightModel::updateMarkerFactor() {
   }
 }
 
+void GelSightModel::spreadSlopes(const TactileContactInput& contact, double sigma_px) {
+  const TactileGrid& g = params_.grid;
+  const int W = g.width_px, H = g.height_px;
+  for (std::vector<float>* plane : {&gel_slopes_.x, &gel_slopes_.y}) {
+    if (static_cast<int>(plane->size()) != W * H) plane->assign(W * H, 0.f);
+    for (int v = slope_box_.v0; v <= slope_box_.v1; ++v)
+      std::fill(plane->begin() + v * W + slope_box_.u0, plane->begin() + v * W + slope_box_.u1 + 1, 0.f);
+  }
+  slope_box_ = PixelBox{};
+  smooth_slopes_ = !contact.normals_G.empty();
+  const PixelBox& cb = truth_.contact_box;
+  if (!smooth_slopes_ || cb.empty()) return;
+  // The gel follows the surface where it is pressed and not bottomed out; elsewhere it is flat.
+  // Spread as the depth is (the blur is linear, so these are the spread depth's slopes but for the
+  // surface's seams).
+  const float cap = static_cast<float>(params_.gel.thickness_mm);
+  for (int v = cb.v0; v <= cb.v1; ++v)
+    for (int u = cb.u0; u <= cb.u1; ++u) {
+      const int i = v * W + u;
+      const float d = truth_.depth_mm[i];
+      const bool follows = d > 0.f && d < cap;
+      gel_slopes_.x[i] = follows ? slopes_.x[i] : 0.f;
+      gel_slopes_.y[i] = follows ? slopes_.y[i] : 0.f;
+    }
+  slope_box_ = gaussianBlur(gel_slopes_.x, W, H, sigma_px, cb, scratch_);
+  gaussianBlur(gel_slopes_.y, W, H, sigma_px, cb, scratch_);
+}
+
 void GelSightModel::renderImage(std::vector<std::uint8_t>& rgb, bool with_noise) {
   const TactileGrid& g = params_.grid;
   const TactileOptics& o = params_.optics;
@@ -248,7 +276,7 @@ void GelSightModel::renderImage(std::vector<std::uint8_t>& rgb, bool with_noise)
   const PixelBox sb = gel_box_.grown(1, W, H);
   const int sbw = sb.empty() ? 0 : sb.u1 - sb.u0 + 1;
   shader_.shadeBox(truth_.gel_depth_mm, W, H, g.mm_per_px, sb, sensitivity_.empty() ? nullptr : sensitivity_.data(),
-                   shade_);
+                   shade_, smooth_slopes_ ? &gel_slopes_ : nullptr);
   stage_ms_.shading = msSince(clock);
   const float led[3] = {static_cast<float>(dg.led_intensity[0]), static_cast<float>(dg.led_intensity[1]),
                         static_cast<float>(dg.led_intensity[2])};
@@ -324,7 +352,8 @@ TactileMsg GelSightModel::sense(TimeUs capture_us, const TactileContactInput& co
     // nothing was within 1 mm or the approach reached it. Each frame is its input's function alone.
     constexpr double kFirstReachMm = 1.0;
     for (double reach = std::min(kFirstReachMm, t_gel);; reach = t_gel) {
-      rasterizeIndentation(g, contact, 2 * t_gel, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box, reach);
+      rasterizeIndentation(g, contact, 2 * t_gel, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box, reach,
+                           &slopes_);
       if (truth_.contact_box.empty() && reach < t_gel) continue;
       truth_.approach_mm = carryLoadOnWinklerGel(truth_.depth_mm, W, truth_.contact_box, reach, t_gel, contact.normal_load_N,
                                                  defaultNormalForceK(params_.gel), g.mm_per_px * g.mm_per_px);
@@ -332,7 +361,7 @@ TactileMsg GelSightModel::sense(TimeUs capture_us, const TactileContactInput& co
       if (truth_.approach_mm < reach || reach >= t_gel) break;
     }
   } else {
-    rasterizeIndentation(g, contact, t_gel, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box);
+    rasterizeIndentation(g, contact, t_gel, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box, 0.0, &slopes_);
   }
 
   stage_ms_.indentation = msSince(clock);
@@ -344,7 +373,9 @@ TactileMsg GelSightModel::sense(TimeUs capture_us, const TactileContactInput& co
   const PixelBox& cb = truth_.contact_box;
   for (int v = cb.v0; v <= cb.v1; ++v)
     std::copy(truth_.depth_mm.begin() + v * W + cb.u0, truth_.depth_mm.begin() + v * W + cb.u1 + 1, gd.begin() + v * W + cb.u0);
-  gel_box_ = gaussianBlur(gd, W, g.height_px, params_.gel.spread_sigma_mm / g.mm_per_px, cb, scratch_);
+  const double sigma_px = params_.gel.spread_sigma_mm / g.mm_per_px;
+  gel_box_ = gaussianBlur(gd, W, g.height_px, sigma_px, cb, scratch_);
+  spreadSlopes(contact, sigma_px);
   stage_ms_.spreading = msSince(clock);
 
   // Velocity mode: integrate the object's in-plane motion from the frame contact began.

@@ -6,7 +6,9 @@
 // Stages of sense():
 //  1. rasterise the penetration max(0, -z) (capped at the gel thickness) over the sensing field;
 //  2. gel spreading: Gaussian blur with sigma spread_sigma_mm (the coating and skin do not follow
-//     a sharp edge; one Gaussian instead of Taxim's pyramid);
+//     a sharp edge; one Gaussian instead of Taxim's pyramid). Where the input has normals, the
+//     slopes they give (where the gel is pressed and not bottomed out, 0 elsewhere) are spread the
+//     same way, and the shading takes them instead of the spread depth's differences;
 //  3. shading (tactile_render.h) over the generated background, markers stamped at their displaced
 //     positions, degradations, camera noise, 8-bit quantisation;
 //  4. features from the image (tactile_features.h).
@@ -120,6 +122,8 @@ class GelSightModel {
   void initMarkerFactor();
   void updateMarkerFactor();
   void computeMarkerPositions(const TactileContactInput& contact);
+  /// The gel's slopes from the surface's normals (when the input has them), spread as the depth is.
+  void spreadSlopes(const TactileContactInput& contact, double sigma_px);
   Eigen::Vector2d objectShiftAt(int pixel, double x_mm, double y_mm, bool per_vertex) const;
 
   GelSightParams params_;
@@ -144,6 +148,11 @@ class GelSightModel {
   // Scratch.
   std::vector<float> shear_x_, shear_y_, scratch_, image_f_, shade_, plane_;
   PixelBox gel_box_;
+  // Slopes from the input's normals: as rasterised, and as the gel takes them (zero outside
+  // slope_box_); used by the shading when smooth_slopes_.
+  PenetrationSlopes slopes_, gel_slopes_;
+  PixelBox slope_box_;
+  bool smooth_slopes_ = false;
   // Marker factor of the current frame, kept incrementally: most markers sit at rest in most
   // frames, so only the boxes of moved markers are re-stamped (and restored the frame after).
   std::vector<float> marker_factor_, marker_rest_factor_;

@@ -51,7 +51,15 @@ struct PixelTriangle {
   float inv;                     // 1 / twice the signed area
   float pa, pb, pc;              // penetration at the vertices (lift - z, mm)
   float sax, say, sbx, sby, scx, scy;  // shear at the vertices (mm), when there is shear
+  float gax, gay, gbx, gby, gcx, gcy;  // penetration slopes at the vertices, when there are normals
 };
+
+// The penetration's slopes of a surface with normal n: lift - z grows by n_x / n_z along x.
+Eigen::Vector2f penetrationSlopes(const Eigen::Vector3f& n) {
+  const float nz = std::abs(n.z()) < 1e-6f ? (n.z() < 0 ? -1e-6f : 1e-6f) : n.z();
+  return Eigen::Vector2f(std::clamp(n.x() / nz, -kMaxPenetrationSlope, kMaxPenetrationSlope),
+                         std::clamp(n.y() / nz, -kMaxPenetrationSlope, kMaxPenetrationSlope));
+}
 
 // Barycentric weights of pixel (px, py); a small tolerance keeps shared edges free of cracks.
 constexpr float kEdgeTol = -1e-6f;
@@ -85,13 +93,19 @@ void clipToEdge(float w0, float w1, int u0, int u1, int& lo, int& hi) {
 }
 
 // Pixels u0..u1 of row py: where inside the triangle, touching (penetration > 0) and deeper than
-// what is there, the capped penetration (and the shear) is written. Every pixel takes the same path
-// and each value is computed as for a pixel alone, so the result is the per-pixel loop's.
-// Inlined into its callers, so that it is compiled for each of their clones.
-template <bool kShear>
+// what is there, the capped penetration (and the shear, and the slopes) is written. Every pixel
+// takes the same path and each value is computed as for a pixel alone, so the result is the
+// per-pixel loop's. Inlined into its callers, so that it is compiled for each of their clones.
+struct RowTargets {
+  float* depth;
+  float *shear_x, *shear_y;  // null without shear
+  float *slope_x, *slope_y;  // null without normals
+};
+template <bool kShear, bool kSlope>
 __attribute__((always_inline)) inline void rasterRow(const PixelTriangle& tri, float py, float cap, int u0, int u1,
                                                      float* __restrict depth, float* __restrict shear_x,
-                                                     float* __restrict shear_y) {
+                                                     float* __restrict shear_y, float* __restrict slope_x,
+                                                     float* __restrict slope_y) {
   const PixelTriangle t = tri;  // a local copy: the compiler need not reload it after each store
   for (int u = u0; u <= u1; ++u) {
     const float px = static_cast<float>(u);
@@ -107,17 +121,29 @@ __attribute__((always_inline)) inline void rasterRow(const PixelTriangle& tri, f
       shear_x[u] = write ? wa * t.sax + wb * t.sbx + wc * t.scx : sx;
       shear_y[u] = write ? wa * t.say + wb * t.sby + wc * t.scy : sy;
     }
+    if (kSlope) {
+      const float gx = slope_x[u], gy = slope_y[u];
+      slope_x[u] = write ? wa * t.gax + wb * t.gbx + wc * t.gcx : gx;
+      slope_y[u] = write ? wa * t.gay + wb * t.gby + wc * t.gcy : gy;
+    }
   }
 }
 
 TWIN_VECTOR_CLONES
-void rasterRowShear(const PixelTriangle& t, float py, float cap, int u0, int u1, float* depth, float* shear_x,
-                    float* shear_y) {
-  rasterRow<true>(t, py, cap, u0, u1, depth, shear_x, shear_y);
+void rasterRowShear(const PixelTriangle& t, float py, float cap, int u0, int u1, const RowTargets& out) {
+  rasterRow<true, false>(t, py, cap, u0, u1, out.depth, out.shear_x, out.shear_y, out.slope_x, out.slope_y);
 }
 TWIN_VECTOR_CLONES
-void rasterRowNoShear(const PixelTriangle& t, float py, float cap, int u0, int u1, float* depth) {
-  rasterRow<false>(t, py, cap, u0, u1, depth, nullptr, nullptr);
+void rasterRowNoShear(const PixelTriangle& t, float py, float cap, int u0, int u1, const RowTargets& out) {
+  rasterRow<false, false>(t, py, cap, u0, u1, out.depth, out.shear_x, out.shear_y, out.slope_x, out.slope_y);
+}
+TWIN_VECTOR_CLONES
+void rasterRowShearSlope(const PixelTriangle& t, float py, float cap, int u0, int u1, const RowTargets& out) {
+  rasterRow<true, true>(t, py, cap, u0, u1, out.depth, out.shear_x, out.shear_y, out.slope_x, out.slope_y);
+}
+TWIN_VECTOR_CLONES
+void rasterRowSlope(const PixelTriangle& t, float py, float cap, int u0, int u1, const RowTargets& out) {
+  rasterRow<false, true>(t, py, cap, u0, u1, out.depth, out.shear_x, out.shear_y, out.slope_x, out.slope_y);
 }
 
 }  // namespace
@@ -134,11 +160,18 @@ PixelBox PixelBox::grown(int r, int width_px, int height_px) const {
 
 void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& in, double gel_thickness_mm,
                           std::vector<float>& depth_mm, std::vector<float>& shear_x_mm, std::vector<float>& shear_y_mm,
-                          PixelBox& box, double lift_mm) {
+                          PixelBox& box, double lift_mm, PenetrationSlopes* slopes) {
   const int W = grid.width_px, H = grid.height_px;
   const bool with_shear = !in.shear_G_mm.empty();
+  const bool with_slopes = slopes != nullptr && !in.normals_G.empty();
   TWIN_DEMAND(!with_shear || in.shear_G_mm.size() == in.vertices_G_mm.size(),
               "shear_G_mm must have one entry per vertex (or none)");
+  TWIN_DEMAND(in.normals_G.empty() || in.normals_G.size() == in.vertices_G_mm.size(),
+              "normals_G must have one entry per vertex (or none)");
+  if (with_slopes && static_cast<int>(slopes->x.size()) != W * H) {
+    slopes->x.assign(W * H, 0.f);
+    slopes->y.assign(W * H, 0.f);
+  }
   if (static_cast<int>(depth_mm.size()) != W * H) {
     depth_mm.assign(W * H, 0.f);
     box = PixelBox{};
@@ -170,10 +203,16 @@ void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& in
     const int v0 = std::max(0, static_cast<int>(std::ceil(std::min({ay, by, cy}))));
     const int v1 = std::min(H - 1, static_cast<int>(std::floor(std::max({ay, by, cy}))));
     if (u0 > u1 || v0 > v1) continue;
-    PixelTriangle tri{ax, ay, bx, by, cx, cy, 1.f / area, lift - A.z(), lift - B.z(), lift - C.z(), 0, 0, 0, 0, 0, 0};
+    PixelTriangle tri{ax, ay, bx, by, cx, cy, 1.f / area, lift - A.z(), lift - B.z(), lift - C.z(),
+                      0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
     if (with_shear) {
       const Eigen::Vector2f &sa = in.shear_G_mm[t[0]], &sb = in.shear_G_mm[t[1]], &sc = in.shear_G_mm[t[2]];
       tri.sax = sa.x(), tri.say = sa.y(), tri.sbx = sb.x(), tri.sby = sb.y(), tri.scx = sc.x(), tri.scy = sc.y();
+    }
+    if (with_slopes) {
+      const Eigen::Vector2f ga = penetrationSlopes(in.normals_G[t[0]]), gb = penetrationSlopes(in.normals_G[t[1]]),
+                            gc = penetrationSlopes(in.normals_G[t[2]]);
+      tri.gax = ga.x(), tri.gay = ga.y(), tri.gbx = gb.x(), tri.gby = gb.y(), tri.gcx = gc.x(), tri.gcy = gc.y();
     }
     const float fu0 = static_cast<float>(u0), fu1 = static_cast<float>(u1);
     for (int v = v0; v <= v1; ++v) {
@@ -193,10 +232,14 @@ void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& in
         if (lo > hi) continue;
       }
       float* row = depth_mm.data() + v * W;
-      if (with_shear)
-        rasterRowShear(tri, py, cap, lo, hi, row, shear_x_mm.data() + v * W, shear_y_mm.data() + v * W);
+      const RowTargets out{row, with_shear ? shear_x_mm.data() + v * W : nullptr,
+                           with_shear ? shear_y_mm.data() + v * W : nullptr,
+                           with_slopes ? slopes->x.data() + v * W : nullptr,
+                           with_slopes ? slopes->y.data() + v * W : nullptr};
+      if (with_slopes)
+        (with_shear ? rasterRowShearSlope : rasterRowSlope)(tri, py, cap, lo, hi, out);
       else
-        rasterRowNoShear(tri, py, cap, lo, hi, row);
+        (with_shear ? rasterRowShear : rasterRowNoShear)(tri, py, cap, lo, hi, out);
       // The box grows by the span's first and last pressed pixels. Pressed but not written by this
       // triangle means written by an earlier one, already in the box: the box is the same.
       int first = lo, last = hi;

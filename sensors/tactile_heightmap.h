@@ -35,6 +35,12 @@ struct TactileContactInput {
   /// Optional, one per vertex: the surface point's tangential (x, y) displacement since the contact
   /// began, e.g. from the soft body's nodes. Empty = unknown (then the velocity below is used).
   std::vector<Eigen::Vector2f> shear_G_mm;
+  /// Optional, one per vertex: the surface's smooth normal (unit, either orientation), e.g. a PN
+  /// triangle patch's normal field. When given, the gel's slopes are these normals' slopes,
+  /// interpolated over each triangle, instead of the differences of the depth map: curved patches
+  /// that meet at an angle (PN triangles are continuous in position, not in slope) then print no
+  /// seams, as a smooth object would not. Empty = slopes from the depth map.
+  std::vector<Eigen::Vector3f> normals_G;
   /// Optional: the normal load on the gel's field (N), e.g. the simulated contact force. When given
   /// (>= 0), z is read as the surface's gap to the gel and the gel is indented under this load as a
   /// Winkler layer (sensors/winkler_gel.h): how deep it sinks follows from the load, so z needs
@@ -67,15 +73,24 @@ struct PixelBox {
   PixelBox grown(int r, int width_px, int height_px) const;
 };
 
+/// Slopes (mm/mm) of the penetration lift - z along x and y of G, per pixel: d/dx = n_x / n_z of the
+/// surface's normal (either orientation gives the same), capped at kMaxPenetrationSlope.
+struct PenetrationSlopes {
+  std::vector<float> x, y;
+};
+constexpr float kMaxPenetrationSlope = 4.f;  ///< 76 degrees: steeper flanks are not lit differently
+
 /// Rasterises the penetration max(0, lift - z), capped at gel_thickness_mm, over the grid: the deepest
 /// surface wins at each pixel (the near face of a closed object). Writes depth_mm (pixels(), reset
 /// to 0 inside the previous box `box` first) and, where depth > 0, the interpolated per-vertex shear
-/// into shear_x_mm / shear_y_mm (only when input.shear_G_mm is given). Triangles entirely at
-/// z >= lift are skipped. Returns, in `box`, the pixels with depth > 0. lift 0 is the surface's own
-/// penetration; a positive lift also reaches the surface up to that gap (for carryLoadOnWinklerGel).
+/// into shear_x_mm / shear_y_mm (only when input.shear_G_mm is given) and the interpolated normals'
+/// slopes into *slopes (only when input.normals_G is given and slopes is not null). Triangles
+/// entirely at z >= lift are skipped. Returns, in `box`, the pixels with depth > 0. lift 0 is the
+/// surface's own penetration; a positive lift also reaches the surface up to that gap (for
+/// carryLoadOnWinklerGel).
 void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& input, double gel_thickness_mm,
                           std::vector<float>& depth_mm, std::vector<float>& shear_x_mm, std::vector<float>& shear_y_mm,
-                          PixelBox& box, double lift_mm = 0);
+                          PixelBox& box, double lift_mm = 0, PenetrationSlopes* slopes = nullptr);
 
 /// Separable Gaussian blur of a single-channel image in place, restricted to `roi` grown by the
 /// kernel radius (3 sigma); pixels outside that are untouched. sigma_px <= 0 does nothing.

@@ -233,7 +233,7 @@ void TactileShader::shadeRow(const float* slope_x, const float* slope_y, const f
 }
 
 void TactileShader::shadeBox(const std::vector<float>& height_mm, int W, int H, double mm_per_px, const PixelBox& box,
-                             const float* sensitivity, std::vector<float>& out) const {
+                             const float* sensitivity, std::vector<float>& out, const PenetrationSlopes* slopes) const {
   const int bw = box.empty() ? 0 : box.u1 - box.u0 + 1, bh = box.empty() ? 0 : box.v1 - box.v0 + 1;
   out.resize(static_cast<std::size_t>(bw) * bh * 3);  // every value is written below
   if (box.empty()) return;
@@ -244,6 +244,10 @@ void TactileShader::shadeBox(const std::vector<float>& height_mm, int W, int H, 
     const float* mid = &height_mm[v * W];
     heightRowTerms(&height_mm[std::max(v - 1, 0) * W], mid, &height_mm[std::min(v + 1, H - 1) * W], W, box.u0, box.u1,
                    inv2s, gx, gy, dep, nbh);
+    if (slopes) {  // the depth and neighbourhood stay the height map's
+      std::copy_n(&slopes->x[v * W + box.u0], bw, gx);
+      std::copy_n(&slopes->y[v * W + box.u0], bw, gy);
+    }
     shadeRow(gx, gy, dep, nbh, sensitivity ? sensitivity + v * W + box.u0 : nullptr, bw, &out[3 * (v - box.v0) * bw]);
   }
 }

@@ -77,8 +77,10 @@ class TactileShader {
   /// shadeRow over the pixels of `box` of a W x H height map (gel depth, mm; central differences,
   /// the image's edge pixels repeated): out = box width x height x 3 values, row by row.
   /// sensitivity: per pixel of the whole image, or null (1).
+  /// slopes: the height map's slopes (mm/mm, along x and y of G) per pixel of the whole image, used
+  /// instead of the central differences; null = the differences.
   void shadeBox(const std::vector<float>& height_mm, int W, int H, double mm_per_px, const PixelBox& box,
-                const float* sensitivity, std::vector<float>& out) const;
+                const float* sensitivity, std::vector<float>& out, const PenetrationSlopes* slopes = nullptr) const;
 
  private:
   TactileShadingConstants k_;

@@ -107,6 +107,7 @@ const TactileContactInput& PadContactInput::build(const GraspScene& scene) {
   input_.vertices_G_mm.swap(fine_.vertices);
   input_.triangles.swap(fine_.triangles);
   input_.shear_G_mm.swap(fine_.shear);
+  input_.normals_G.swap(fine_.normals);  // the patches' smooth normal field: no seams between them
   return input_;
 }
 
