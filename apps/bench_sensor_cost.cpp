@@ -81,7 +81,7 @@ void benchSensorCost(const std::string& scenario_path, int repeats) {
       std::filesystem::temp_directory_path() / ("twin_bench_dump_" + std::to_string(s.seed));
   std::vector<double> off, on, dumped;
   long messages = 0;
-  int frames = 0;
+  int camera_frames = 0, tactile_frames = 0;
   std::string renderer;
   PhysicsThreadSpans spans_off, spans_on;
   for (int r = 0; r < repeats; ++r) {
@@ -105,7 +105,8 @@ void benchSensorCost(const std::string& scenario_path, int repeats) {
       runScriptedEpisode(s, t, nullptr, &rig);
       dump.finish();
       dumped.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      frames = dump.cameraFrames() + dump.tactileFrames();
+      camera_frames = dump.cameraFrames();
+      tactile_frames = dump.tactileFrames();
     }
     std::fprintf(stderr, "twin bench: sensor cost run %d/%d done\n", r + 1, repeats);
   }
@@ -119,8 +120,9 @@ void benchSensorCost(const std::string& scenario_path, int repeats) {
   std::printf("| no sensors | %.2f | - |\n", base);
   std::printf("| all sensors emulated (%ld messages delivered) | %.2f | %s |\n", messages, with,
               pairedOverhead(off, on).c_str());
-  std::printf("| sensors + --dump (%d images, PNG on a worker thread) | %.2f | %s |\n", frames, with_dump,
-              pairedOverhead(off, dumped).c_str());
+  // Frames, not files: a camera frame is an RGB and a depth PNG, a tactile frame one pad's image.
+  std::printf("| sensors + --dump (%d camera and %d tactile frames, PNGs written on a worker thread) | %.2f | %s |\n",
+              camera_frames, tactile_frames, with_dump, pairedOverhead(off, dumped).c_str());
   if (!spans_on.on_cpu_s.empty() && !spans_off.on_cpu_s.empty()) {
     // Why the sensors cost what they cost: the physics thread either works (its own stepping plus
     // sampling the sensors' inputs), waits for a core the workers hold, or waits for an image.
