@@ -23,23 +23,15 @@ double sphereZ(double x, double y) { return (kR - kPress) - std::sqrt(kR * kR - 
 // The sphere's near face on a coarse grid (8 mm facets, as the default ball's are wider than the
 // gel's features), with its exact normals, refined as the rig refines a soft body's surface.
 TactileContactInput coarseSphereAsPatches(bool with_normals) {
+  const TactileContactInput grid = makeHeightFieldMesh(sphereZ, -16, 16, -16, 16, 5, 5);
   SurfacePatch coarse;
-  const int n = 5;
-  const double half = 16.0, step = 2 * half / (n - 1);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const double x = -half + i * step, y = -half + j * step, z = sphereZ(x, y);
-      coarse.vertices.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
-      const Eigen::Vector3d normal = Eigen::Vector3d(x, y, z - (kR - kPress)) / kR;
-      coarse.normals.push_back(normal.cast<float>());
-      coarse.shear.emplace_back(0.f, 0.f);
-    }
-  for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i) {
-      const int a = j * n + i, b = a + 1, c = a + n, d = c + 1;
-      coarse.triangles.emplace_back(a, b, d);
-      coarse.triangles.emplace_back(a, d, c);
-    }
+  coarse.vertices = grid.vertices_G_mm;
+  coarse.triangles = grid.triangles;
+  for (const Eigen::Vector3f& p : coarse.vertices) {
+    const Eigen::Vector3f centre(0.f, 0.f, static_cast<float>(kR - kPress));
+    coarse.normals.push_back((p - centre).normalized());  // the sphere's own, as a soft body's would be
+    coarse.shear.emplace_back(0.f, 0.f);
+  }
   SurfacePatch fine;
   refinePnTriangles(coarse, 4, fine);
   TactileContactInput in;
