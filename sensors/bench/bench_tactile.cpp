@@ -1,8 +1,9 @@
 // Frame cost of the tactile pads: two GelSight pads (left and right) sensing a 20 mm sphere
 // pressed 0.6 mm with a 0.2 mm shear, the same press given as its load (the rig's mode in a
-// grasp), and a frame with no contact; prints the median and
+// grasp), that loaded press with the sphere's normals (the rig also gives the surface's normals,
+// which the gel is shaded from), and a frame with no contact; prints the median and
 // 90th percentile ms per frame for both pads together.
-// Usage: twin_bench_tactile [frames] [case], case one of: sphere, load, none (default: all three);
+// Usage: twin_bench_tactile [frames] [case], case one of: sphere, load, normals, none (default: all);
 // either may be given alone (`twin_bench_tactile sphere`: 200 frames of the sphere).
 #include <algorithm>
 #include <cctype>
@@ -47,14 +48,14 @@ namespace {
 constexpr const char* kUsage =
     "usage: twin_bench_tactile [FRAMES] [CASE]\n"
     "  FRAMES  frames per case, a whole number in 10 .. 1000000 (default 200)\n"
-    "  CASE    sphere, load or none (default: all three)\n";
+    "  CASE    sphere, load, normals or none (default: all four)\n";
 
 int usageError(const std::string& message) {
   std::fprintf(stderr, "twin_bench_tactile: %s\n%s", message.c_str(), kUsage);
   return 2;
 }
 
-bool isCase(const std::string& a) { return a == "sphere" || a == "load" || a == "none"; }
+bool isCase(const std::string& a) { return a == "sphere" || a == "load" || a == "normals" || a == "none"; }
 
 }  // namespace
 
@@ -75,14 +76,14 @@ int main(int argc, char** argv) {
       return usageError("unknown option '" + a + "'");
     long n = 0;
     if (!twin::bench::parseWholeNumber(a, 10, 1000000, n))
-      return usageError("expected FRAMES, a whole number in 10 .. 1000000, or a CASE (sphere, load or none), got '" + a +
+      return usageError("expected FRAMES, a whole number in 10 .. 1000000, or a CASE (sphere, load, normals or none), got '" + a +
                         "'");
     frames = static_cast<int>(n);
     ++pos;
   }
   if (pos < args.size()) {
     if (!isCase(args[pos]))
-      return usageError("unknown case '" + args[pos] + "' (expected sphere, load or none)");
+      return usageError("unknown case '" + args[pos] + "' (expected sphere, load, normals or none)");
     only = args[pos];
     ++pos;
   }
@@ -95,13 +96,22 @@ int main(int argc, char** argv) {
   // load that sinks a Winkler gel 0.6 mm into it (pi R k d^2), so the mode's own cost shows.
   TactileContactInput loaded = sphereMesh(10.0, 0.0, 0.0, Eigen::Vector2f(0.2f, 0.0f));
   loaded.normal_load_N = M_PI * 10.0 * defaultNormalForceK(p.gel) * 0.6 * 0.6;
+  TactileContactInput with_normals = loaded;
+  for (const Eigen::Vector3f& v : with_normals.vertices_G_mm)  // the sphere's own, centre at z = R
+    with_normals.normals_G.push_back((v - Eigen::Vector3f(0.f, 0.f, 10.f)).normalized());
   const TactileContactInput none;
   TimeUs t = 0;
-  const auto name = [&](const TactileContactInput* in) { return in == &contact ? "sphere" : in == &loaded ? "sphere, as its load" : "none"; };
-  const TactileContactInput* const cases[] = {&contact, &loaded, &none};
-  const auto key = [&](const TactileContactInput* in) { return in == &contact ? "sphere" : in == &loaded ? "load" : "none"; };
-  for (const TactileContactInput* in : cases) {
-    if (!only.empty() && only != key(in)) continue;
+  struct Case {
+    const TactileContactInput* input;
+    const char *key, *name;
+  };
+  const Case cases[] = {{&contact, "sphere", "sphere"},
+                        {&loaded, "load", "sphere, as its load"},
+                        {&with_normals, "normals", "sphere, as its load, with its normals"},
+                        {&none, "none", "none"}};
+  for (const Case& c : cases) {
+    if (!only.empty() && only != c.key) continue;
+    const TactileContactInput* in = c.input;
     std::vector<double> ms;
     for (int k = 0; k < frames; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
@@ -110,11 +120,11 @@ int main(int argc, char** argv) {
       const auto t1 = std::chrono::steady_clock::now();
       ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
       if (k == 0)
-        std::printf("%s: in_contact %d/%d area %.2f mm2 force %.3f N, %zu triangles\n", name(in),
+        std::printf("%s: in_contact %d/%d area %.2f mm2 force %.3f N, %zu triangles\n", c.name,
                     a.in_contact, b.in_contact, a.contact_area_mm2, a.normal_force_estimate_N, in->triangles.size());
       t += 33'000;
     }
-    std::printf("%s: both pads %dx%d: median %.3f ms, p90 %.3f ms per frame (%d frames)\n", name(in), p.grid.width_px, p.grid.height_px, median(ms), pct90(ms), frames);
+    std::printf("%s: both pads %dx%d: median %.3f ms, p90 %.3f ms per frame (%d frames)\n", c.name, p.grid.width_px, p.grid.height_px, median(ms), pct90(ms), frames);
   }
   return 0;
 }

@@ -83,7 +83,7 @@ TEST(BenchCommandLine, TactileTakesACaseAloneAndRejectsExtraArguments) {
   expectUsageError(run(exe, "abc"), "expected FRAMES, a whole number in 10 .. 1000000, or a CASE");
   expectUsageError(run(exe, "12.5"), "got '12.5'");
   expectUsageError(run(exe, "5"), "10 .. 1000000");
-  expectUsageError(run(exe, "10 bogus"), "unknown case 'bogus' (expected sphere, load or none)");
+  expectUsageError(run(exe, "10 bogus"), "unknown case 'bogus' (expected sphere, load, normals or none)");
   expectUsageError(run(exe, "--frames 10"), "unknown option '--frames'");
 }
 
