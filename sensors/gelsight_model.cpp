@@ -353,7 +353,7 @@ TactileMsg GelSightModel::sense(TimeUs capture_us, const TactileContactInput& co
     constexpr double kFirstReachMm = 1.0;
     for (double reach = std::min(kFirstReachMm, t_gel);; reach = t_gel) {
       rasterizeIndentation(g, contact, 2 * t_gel, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box, reach,
-                           &slopes_);
+                           &slopes_, &raster_scratch_);
       if (truth_.contact_box.empty() && reach < t_gel) continue;
       truth_.approach_mm = carryLoadOnWinklerGel(truth_.depth_mm, W, truth_.contact_box, reach, t_gel, contact.normal_load_N,
                                                  defaultNormalForceK(params_.gel), g.mm_per_px * g.mm_per_px);
@@ -361,7 +361,8 @@ TactileMsg GelSightModel::sense(TimeUs capture_us, const TactileContactInput& co
       if (truth_.approach_mm < reach || reach >= t_gel) break;
     }
   } else {
-    rasterizeIndentation(g, contact, t_gel, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box, 0.0, &slopes_);
+    rasterizeIndentation(g, contact, t_gel, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box, 0.0, &slopes_,
+                         &raster_scratch_);
   }
 
   stage_ms_.indentation = msSince(clock);

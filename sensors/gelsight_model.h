@@ -151,6 +151,7 @@ class GelSightModel {
   // Slopes from the input's normals: as rasterised, and as the gel takes them (zero outside
   // slope_box_); used by the shading when smooth_slopes_.
   PenetrationSlopes slopes_, gel_slopes_;
+  RasterScratch raster_scratch_;
   PixelBox slope_box_;
   bool smooth_slopes_ = false;
   // Marker factor of the current frame, kept incrementally: most markers sit at rest in most

@@ -7,6 +7,7 @@
 // gel in by -z. Images are row-major, top row first: column u grows with x, row v grows with -y.
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -80,17 +81,36 @@ struct PenetrationSlopes {
 };
 constexpr float kMaxPenetrationSlope = 4.f;  ///< 76 degrees: steeper flanks are not lit differently
 
+/// One triangle set up in pixel coordinates: the rasteriser's own working form, declared here only so
+/// that RasterScratch can hold it.
+struct RasterTriangle {
+  float ax, ay, bx, by, cx, cy;        ///< vertices (px)
+  float inv;                           ///< 1 / twice the signed area
+  float pa, pb, pc;                    ///< penetration at the vertices (lift - z, mm)
+  float sax, say, sbx, sby, scx, scy;  ///< shear at the vertices (mm), when there is shear
+  float gax, gay, gbx, gby, gcx, gcy;  ///< penetration slopes at the vertices, when there are normals
+};
+
+/// Working memory of rasterizeIndentation, for a caller that rasterises frame after frame: kept
+/// between calls, nothing is allocated once warm. What it holds between calls means nothing.
+struct RasterScratch {
+  std::vector<std::int32_t> winner;        ///< per pixel: the triangle whose penetration it holds
+  std::vector<RasterTriangle> triangles;  ///< the triangles drawn, as set up
+};
+
 /// Rasterises the penetration max(0, lift - z), capped at gel_thickness_mm, over the grid: the deepest
-/// surface wins at each pixel (the near face of a closed object). Writes depth_mm (pixels(), reset
-/// to 0 inside the previous box `box` first) and, where depth > 0, the interpolated per-vertex shear
-/// into shear_x_mm / shear_y_mm (only when input.shear_G_mm is given) and the interpolated normals'
-/// slopes into *slopes (only when input.normals_G is given and slopes is not null). Triangles
-/// entirely at z >= lift are skipped. Returns, in `box`, the pixels with depth > 0. lift 0 is the
-/// surface's own penetration; a positive lift also reaches the surface up to that gap (for
-/// carryLoadOnWinklerGel).
+/// surface wins at each pixel (the near face of a closed object; of equal ones, the first in the
+/// input). Writes depth_mm (pixels(), reset to 0 inside the previous box `box` first) and, where
+/// depth > 0, the winning triangle's interpolated per-vertex shear into shear_x_mm / shear_y_mm (only
+/// when input.shear_G_mm is given) and its interpolated normals' slopes into *slopes (only when
+/// input.normals_G is given and slopes is not null). Triangles entirely at z >= lift are skipped.
+/// Returns, in `box`, the pixels with depth > 0. lift 0 is the surface's own penetration; a positive
+/// lift also reaches the surface up to that gap (for carryLoadOnWinklerGel). scratch may be null
+/// (then it is allocated for the call).
 void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& input, double gel_thickness_mm,
                           std::vector<float>& depth_mm, std::vector<float>& shear_x_mm, std::vector<float>& shear_y_mm,
-                          PixelBox& box, double lift_mm = 0, PenetrationSlopes* slopes = nullptr);
+                          PixelBox& box, double lift_mm = 0, PenetrationSlopes* slopes = nullptr,
+                          RasterScratch* scratch = nullptr);
 
 /// Separable Gaussian blur of a single-channel image in place, restricted to `roi` grown by the
 /// kernel radius (3 sigma); pixels outside that are untouched. sigma_px <= 0 does nothing.

@@ -1,8 +1,10 @@
 // The gel-indentation rasteriser (rasterizeIndentation, sensors/tactile_heightmap.h) walks each
-// triangle's rows over a conservative span and decides its pixels in vectorised rows. Against the
+// triangle's rows over a conservative span, decides its pixels in blocks of eight, and fills the
+// pressed pixels' shear and slopes afterwards from the triangle that won each. Against the
 // definition, every pixel of every triangle's bounding box tested on its own, on random meshes
 // with large, small, thin and edge-on triangles, overlapping so that the deepest one must win:
-// depth, shear and the contact box must be the same bits.
+// depth, shear, slopes and the contact box must be the same bits, on a width that is a multiple of
+// eight and on one that is not (whose rows end in a partial block).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,8 +19,16 @@ namespace {
 
 struct Raster {
   std::vector<float> depth, shear_x, shear_y;
+  PenetrationSlopes slopes;
   PixelBox box;
 };
+
+// The rasteriser's slopes of a normal, by their definition (tactile_heightmap.h).
+Eigen::Vector2f slopesOf(const Eigen::Vector3f& n) {
+  const float nz = std::abs(n.z()) < 1e-6f ? (n.z() < 0 ? -1e-6f : 1e-6f) : n.z();
+  return Eigen::Vector2f(std::clamp(n.x() / nz, -kMaxPenetrationSlope, kMaxPenetrationSlope),
+                         std::clamp(n.y() / nz, -kMaxPenetrationSlope, kMaxPenetrationSlope));
+}
 
 // The definition: every pixel centre of the triangle's box, barycentric weights with the crack
 // tolerance, the deepest capped penetration wins and brings its shear.
@@ -28,6 +38,8 @@ Raster rasterByDefinition(const TactileGrid& g, const TactileContactInput& in, d
   r.depth.assign(W * H, 0.f);
   r.shear_x.assign(W * H, 0.f);
   r.shear_y.assign(W * H, 0.f);
+  r.slopes.x.assign(W * H, 0.f);
+  r.slopes.y.assign(W * H, 0.f);
   const float cap = static_cast<float>(cap_mm), lift = static_cast<float>(lift_mm);
   for (const Eigen::Vector3i& t : in.triangles) {
     const Eigen::Vector3f &A = in.vertices_G_mm[t[0]], &B = in.vertices_G_mm[t[1]], &C = in.vertices_G_mm[t[2]];
@@ -53,9 +65,17 @@ Raster rasterByDefinition(const TactileGrid& g, const TactileContactInput& in, d
         const int i = v * W + u;
         if (capped <= r.depth[i]) continue;
         r.depth[i] = capped;
-        const Eigen::Vector2f s = wa * in.shear_G_mm[t[0]] + wb * in.shear_G_mm[t[1]] + wc * in.shear_G_mm[t[2]];
-        r.shear_x[i] = s.x();
-        r.shear_y[i] = s.y();
+        if (!in.shear_G_mm.empty()) {
+          const Eigen::Vector2f s = wa * in.shear_G_mm[t[0]] + wb * in.shear_G_mm[t[1]] + wc * in.shear_G_mm[t[2]];
+          r.shear_x[i] = s.x();
+          r.shear_y[i] = s.y();
+        }
+        if (!in.normals_G.empty()) {
+          const Eigen::Vector2f slope = wa * slopesOf(in.normals_G[t[0]]) + wb * slopesOf(in.normals_G[t[1]]) +
+                                    wc * slopesOf(in.normals_G[t[2]]);
+          r.slopes.x[i] = slope.x();
+          r.slopes.y[i] = slope.y();
+        }
         r.box.add(u, v);
       }
   }
@@ -87,44 +107,71 @@ TactileContactInput randomMesh(const TactileGrid& g, int triangles, std::uint64_
       in.vertices_G_mm.emplace_back(static_cast<float>(x1), static_cast<float>(y1),
                                     static_cast<float>(uniform(-0.5, 1.5)));
       in.shear_G_mm.emplace_back(static_cast<float>(uniform(-0.2, 0.2)), static_cast<float>(uniform(-0.2, 0.2)));
+      // Normals of every tilt, some near edge-on (their slopes are capped).
+      in.normals_G.push_back(Eigen::Vector3f(static_cast<float>(uniform(-1, 1)), static_cast<float>(uniform(-1, 1)),
+                                             static_cast<float>(uniform(0.05, 1))).normalized());
     }
     in.triangles.emplace_back(base, base + 1, base + 2);
   }
   return in;
 }
 
-}  // namespace
 
-TEST(TactileRasterizer, SpanRowsGiveTheDefinitionsBitsOnRandomOverlappingTriangles) {
+// Pixels pressed in `want` whose value in `got` differs.
+int pressedDiffs(const Raster& want, const std::vector<float>& want_plane, const std::vector<float>& got_plane) {
+  int n = 0;
+  for (std::size_t i = 0; i < want.depth.size(); ++i) n += want.depth[i] > 0 && got_plane[i] != want_plane[i];
+  return n;
+}
+
+void expectDefinitionsBits(int width_px, int height_px) {
   TactileGrid g;
-  g.width_px = 96;  // a small field keeps the definition's full scans quick
-  g.height_px = 72;
+  g.width_px = width_px;  // a small field keeps the definition's full scans quick
+  g.height_px = height_px;
   g.mm_per_px = 0.0625;
+  RasterScratch scratch;  // kept across frames, as the pad keeps it
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     const TactileContactInput in = randomMesh(g, 120, 0x9e3779b97f4a7c15ULL * seed);
     const double cap = 1.0, lift = 1.0;
     const Raster want = rasterByDefinition(g, in, cap, lift);
     Raster got;
-    rasterizeIndentation(g, in, cap, got.depth, got.shear_x, got.shear_y, got.box, lift);
-    int pressed = 0, depth_diff = 0, shear_diff = 0;
+    rasterizeIndentation(g, in, cap, got.depth, got.shear_x, got.shear_y, got.box, lift, &got.slopes, &scratch);
+    int pressed = 0, depth_diff = 0;
     for (std::size_t i = 0; i < want.depth.size(); ++i) {
       pressed += want.depth[i] > 0;
       depth_diff += got.depth[i] != want.depth[i];
-      shear_diff += want.depth[i] > 0 && (got.shear_x[i] != want.shear_x[i] || got.shear_y[i] != want.shear_y[i]);
     }
     EXPECT_GT(pressed, 500) << "the meshes must press a good part of the field";
     EXPECT_EQ(depth_diff, 0) << "seed " << seed;
-    EXPECT_EQ(shear_diff, 0) << "seed " << seed;
+    EXPECT_EQ(pressedDiffs(want, want.shear_x, got.shear_x), 0) << "seed " << seed;
+    EXPECT_EQ(pressedDiffs(want, want.shear_y, got.shear_y), 0) << "seed " << seed;
+    EXPECT_EQ(pressedDiffs(want, want.slopes.x, got.slopes.x), 0) << "seed " << seed;
+    EXPECT_EQ(pressedDiffs(want, want.slopes.y, got.slopes.y), 0) << "seed " << seed;
     EXPECT_EQ(got.box.u0, want.box.u0);
     EXPECT_EQ(got.box.u1, want.box.u1);
     EXPECT_EQ(got.box.v0, want.box.v0);
     EXPECT_EQ(got.box.v1, want.box.v1);
-    // A second frame on the same buffers: what the first left is cleared by the rasteriser.
-    const TactileContactInput in2 = randomMesh(g, 60, 77 * seed);
+    // A second frame on the same buffers: what the first left is cleared by the rasteriser. Without
+    // slopes this time, and then without shear either (depth alone, no winners kept).
+    TactileContactInput in2 = randomMesh(g, 60, 77 * seed);
+    in2.normals_G.clear();
     const Raster want2 = rasterByDefinition(g, in2, cap, lift);
-    rasterizeIndentation(g, in2, cap, got.depth, got.shear_x, got.shear_y, got.box, lift);
+    rasterizeIndentation(g, in2, cap, got.depth, got.shear_x, got.shear_y, got.box, lift, &got.slopes, &scratch);
     int diff2 = 0;
     for (std::size_t i = 0; i < want2.depth.size(); ++i) diff2 += got.depth[i] != want2.depth[i];
     EXPECT_EQ(diff2, 0) << "seed " << seed;
+    EXPECT_EQ(pressedDiffs(want2, want2.shear_x, got.shear_x), 0) << "seed " << seed;
+    in2.shear_G_mm.clear();
+    const Raster want3 = rasterByDefinition(g, in2, cap, lift);
+    rasterizeIndentation(g, in2, cap, got.depth, got.shear_x, got.shear_y, got.box, lift, &got.slopes, &scratch);
+    int diff3 = 0;
+    for (std::size_t i = 0; i < want3.depth.size(); ++i) diff3 += got.depth[i] != want3.depth[i];
+    EXPECT_EQ(diff3, 0) << "seed " << seed;
   }
 }
+
+}  // namespace
+
+TEST(TactileRasterizer, SpanRowsGiveTheDefinitionsBitsOnRandomOverlappingTriangles) { expectDefinitionsBits(96, 72); }
+
+TEST(TactileRasterizer, RowsEndingInAPartialBlockGiveTheDefinitionsBitsToo) { expectDefinitionsBits(93, 70); }
