@@ -1,9 +1,10 @@
 // rasterizeIndentation (declared in tactile_heightmap.h), in two passes:
 //  1. every triangle's pixels: where inside, touching (penetration > 0) and deeper than what is
 //     there, the capped penetration is written, and (when shear or slopes are wanted) the triangle's
-//     index. Most of the grasp's pixels are drawn by two or three overlapping triangles, so the
-//     interpolated values are not written here: four more planes to read and write per drawn pixel
-//     made the frame's indentation stage almost twice as dear as the depth alone.
+//     index. In the grasp each pressed pixel is tested by two or three triangles' rows on average
+//     (186,000 tests a frame for both pads), so the interpolated values are not written here: four
+//     more planes to read and write at every test made the indentation stage almost twice as dear
+//     as the depth alone.
 //  2. each pressed pixel once: the shear and slopes of the triangle that won it.
 // Both passes do each value's operations as a pixel alone would, in the same order (this file is
 // built without fused multiply-adds), eight pixels at a time, so the result is the per-pixel

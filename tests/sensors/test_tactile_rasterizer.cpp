@@ -124,6 +124,12 @@ int pressedDiffs(const Raster& want, const std::vector<float>& want_plane, const
   return n;
 }
 
+int depthDiffs(const Raster& want, const std::vector<float>& got_depth) {
+  int n = 0;
+  for (std::size_t i = 0; i < want.depth.size(); ++i) n += got_depth[i] != want.depth[i];
+  return n;
+}
+
 void expectDefinitionsBits(int width_px, int height_px) {
   TactileGrid g;
   g.width_px = width_px;  // a small field keeps the definition's full scans quick
@@ -136,13 +142,9 @@ void expectDefinitionsBits(int width_px, int height_px) {
     const Raster want = rasterByDefinition(g, in, cap, lift);
     Raster got;
     rasterizeIndentation(g, in, cap, got.depth, got.shear_x, got.shear_y, got.box, lift, &got.slopes, &scratch);
-    int pressed = 0, depth_diff = 0;
-    for (std::size_t i = 0; i < want.depth.size(); ++i) {
-      pressed += want.depth[i] > 0;
-      depth_diff += got.depth[i] != want.depth[i];
-    }
+    const auto pressed = std::count_if(want.depth.begin(), want.depth.end(), [](float d) { return d > 0; });
     EXPECT_GT(pressed, 500) << "the meshes must press a good part of the field";
-    EXPECT_EQ(depth_diff, 0) << "seed " << seed;
+    EXPECT_EQ(depthDiffs(want, got.depth), 0) << "seed " << seed;
     EXPECT_EQ(pressedDiffs(want, want.shear_x, got.shear_x), 0) << "seed " << seed;
     EXPECT_EQ(pressedDiffs(want, want.shear_y, got.shear_y), 0) << "seed " << seed;
     EXPECT_EQ(pressedDiffs(want, want.slopes.x, got.slopes.x), 0) << "seed " << seed;
@@ -157,16 +159,12 @@ void expectDefinitionsBits(int width_px, int height_px) {
     in2.normals_G.clear();
     const Raster want2 = rasterByDefinition(g, in2, cap, lift);
     rasterizeIndentation(g, in2, cap, got.depth, got.shear_x, got.shear_y, got.box, lift, &got.slopes, &scratch);
-    int diff2 = 0;
-    for (std::size_t i = 0; i < want2.depth.size(); ++i) diff2 += got.depth[i] != want2.depth[i];
-    EXPECT_EQ(diff2, 0) << "seed " << seed;
+    EXPECT_EQ(depthDiffs(want2, got.depth), 0) << "seed " << seed;
     EXPECT_EQ(pressedDiffs(want2, want2.shear_x, got.shear_x), 0) << "seed " << seed;
     in2.shear_G_mm.clear();
     const Raster want3 = rasterByDefinition(g, in2, cap, lift);
     rasterizeIndentation(g, in2, cap, got.depth, got.shear_x, got.shear_y, got.box, lift, &got.slopes, &scratch);
-    int diff3 = 0;
-    for (std::size_t i = 0; i < want3.depth.size(); ++i) diff3 += got.depth[i] != want3.depth[i];
-    EXPECT_EQ(diff3, 0) << "seed " << seed;
+    EXPECT_EQ(depthDiffs(want3, got.depth), 0) << "seed " << seed;
   }
 }
 
