@@ -145,16 +145,14 @@ void GelSightModel::computeMarkerPositions(const TactileContactInput& contact) {
     return u;
   };
   // Contact cells on a coarse grid: the sources of the decaying displacement outside the contact.
-  struct Cell {
-    double x, y;
-    Eigen::Vector2d u;
-  };
-  std::vector<Cell> cells;
   const int step = std::clamp(std::min(box.u1 - box.u0, box.v1 - box.v0) / 2, 1, 6);
+  cells_.reset((box.u1 - box.u0) / step + 1, (box.v1 - box.v0) / step + 1, g.xMm(box.u0), g.yMm(box.v0),
+               step * g.mm_per_px);
   for (int v = box.v0; v <= box.v1; v += step)
     for (int u = box.u0; u <= box.u1; u += step) {
       const int i = v * W + u;
-      if (truth_.depth_mm[i] > 0) cells.push_back({g.xMm(u), g.yMm(v), gelShift(i, g.xMm(u), g.yMm(v))});
+      if (truth_.depth_mm[i] > 0)
+        cells_.add((u - box.u0) / step, (v - box.v0) / step, g.xMm(u), g.yMm(v), gelShift(i, g.xMm(u), g.yMm(v)));
     }
   const double decay = params_.gel.shear_decay_mm;
   for (std::size_t m = 0; m < marker_rest_px_.size(); ++m) {
@@ -164,19 +162,11 @@ void GelSightModel::computeMarkerPositions(const TactileContactInput& contact) {
     const int i = v * W + u;
     const double x = g.xMm(p.x()), y = g.yMm(p.y());
     Eigen::Vector2d d = Eigen::Vector2d::Zero();
+    double r2 = 0;
     if (truth_.depth_mm[i] > 0) {
       d = gelShift(i, x, y);
-    } else if (!cells.empty()) {
-      double best = 1e300;
-      const Cell* nearest = nullptr;
-      for (const Cell& c : cells) {
-        const double r2 = (c.x - x) * (c.x - x) + (c.y - y) * (c.y - y);
-        if (r2 < best) {
-          best = r2;
-          nearest = &c;
-        }
-      }
-      d = nearest->u * std::exp(-std::sqrt(best) / decay);
+    } else if (const ContactCells::Cell* nearest = cells_.nearest(x, y, r2)) {
+      d = nearest->shift * std::exp(-std::sqrt(r2) / decay);
     }
     truth_.marker_px[m] = p + Eigen::Vector2d(d.x(), -d.y()) / g.mm_per_px;
   }

@@ -30,6 +30,7 @@
 #include "core/messages.h"
 #include "core/rng.h"
 #include "core/time.h"
+#include "sensors/contact_cells.h"
 #include "sensors/tactile_features.h"
 #include "sensors/tactile_heightmap.h"
 #include "sensors/tactile_render.h"
@@ -152,6 +153,7 @@ class GelSightModel {
   // slope_box_); used by the shading when smooth_slopes_.
   PenetrationSlopes slopes_, gel_slopes_;
   RasterScratch raster_scratch_;
+  ContactCells cells_;  // this frame's, kept to reuse the memory
   PixelBox slope_box_;
   bool smooth_slopes_ = false;
   // Marker factor of the current frame, kept incrementally: most markers sit at rest in most
