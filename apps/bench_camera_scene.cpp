@@ -11,6 +11,8 @@
 #include "sim/scenario.h"
 
 #ifdef TWIN_HAVE_SENSORS
+#include "sensors/egl_context.h"
+#include "sensors/gl_floor.h"
 #include "sensors/rgbd_camera.h"
 #include "sensors/rig/scene_render.h"
 #include "sensors/rig/sensor_rig_config.h"
@@ -99,6 +101,14 @@ void benchCameraScene(const std::string& scenario_path) {
   for (std::size_t i = 0; i < render_ms.size(); ++i) render_ms[i] = probe.submit_ms[i] + probe.readback_ms[i];
   std::printf("| render + readback (submit + wait) | %.2f | %.2f |\n", quantile(render_ms, 0.5), quantile(render_ms, 0.9));
   std::printf("| process CPU time (all threads) | %.2f | %.2f |\n", quantile(probe.cpu_ms, 0.5), quantile(probe.cpu_ms, 0.9));
+  // The driver's floor in the same minutes, on a context of its own: on a shared machine both
+  // figures move with the load, their ratio much less.
+  auto floor_context = sensors::EglContext::create();
+  const double floor_ms = sensors::glFloorFrameMs(3, K.width_px, K.height_px, 6000, 100);
+  std::printf("\nThe driver's floor, measured right after on the same thread (three targets of this size filled with\n");
+  std::printf("a constant by 6000 triangles and read back, median of 100 frames; twin_bench_gl_floor):\n\n");
+  std::printf("| floor ms | render + readback / floor |\n|---|---|\n| %.2f | %.2f |\n", floor_ms,
+              quantile(render_ms, 0.5) / floor_ms);
 }
 #else
 void benchCameraScene(const std::string&) {
