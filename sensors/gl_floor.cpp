@@ -10,28 +10,13 @@
 
 #include "core/error.h"
 #include "sensors/egl_context.h"
+#include "sensors/gl_shader.h"
 
 namespace twin::sensors {
 namespace {
 
 double nowMs() {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-GLuint compile(GLenum type, const std::string& src) {
-  GLuint s = glCreateShader(type);
-  const char* p = src.c_str();
-  glShaderSource(s, 1, &p, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[1024] = {0};
-    glGetShaderInfoLog(s, sizeof(log), nullptr, log);
-    glDeleteShader(s);
-    throw EglError(std::string("GL floor: shader compile failed: ") + log);
-  }
-  return s;
 }
 
 }  // namespace
@@ -65,7 +50,8 @@ double glFloorFrameMs(int targets, int width, int height, int triangles, int fra
   fs += " }\n";
   const std::string vs = "#version 300 es\nlayout(location = 0) in vec3 p;\nvoid main() { gl_Position = vec4(p, 1.0); }\n";
   GLuint prog = glCreateProgram();
-  const GLuint shaders[2] = {compile(GL_VERTEX_SHADER, vs), compile(GL_FRAGMENT_SHADER, fs)};
+  const GLuint shaders[2] = {compileShaderOrThrow(GL_VERTEX_SHADER, vs, "GL floor"),
+                             compileShaderOrThrow(GL_FRAGMENT_SHADER, fs, "GL floor")};
   for (GLuint sh : shaders) glAttachShader(prog, sh);
   glLinkProgram(prog);
   for (GLuint sh : shaders) glDeleteShader(sh);

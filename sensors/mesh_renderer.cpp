@@ -9,27 +9,13 @@
 
 #include "core/error.h"
 #include "sensors/camera_shaders.h"
+#include "sensors/gl_shader.h"
 
 namespace twin::sensors {
 namespace {
 
 double nowSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-GLuint compileShader(GLenum type, const char* src) {
-  GLuint s = glCreateShader(type);
-  glShaderSource(s, 1, &src, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {0};
-    glGetShaderInfoLog(s, sizeof(log), nullptr, log);
-    glDeleteShader(s);
-    throw EglError(std::string("mesh renderer: shader compile failed: ") + log);
-  }
-  return s;
 }
 
 void checkGl(const char* where) {
@@ -77,9 +63,9 @@ MeshRenderer::Program& MeshRenderer::program(const ShadingVariant& variant) {
   auto it = programs_.find(variant.key());
   if (it != programs_.end()) return *it->second;
   const std::string vs_source = cameraVertexShader(variant);
-  GLuint vs = compileShader(GL_VERTEX_SHADER, vs_source.c_str());
+  GLuint vs = compileShaderOrThrow(GL_VERTEX_SHADER, vs_source, "mesh renderer");
   const std::string fs_source = cameraFragmentShader(variant);
-  GLuint fs = compileShader(GL_FRAGMENT_SHADER, fs_source.c_str());
+  GLuint fs = compileShaderOrThrow(GL_FRAGMENT_SHADER, fs_source, "mesh renderer");
   auto p = std::make_unique<Program>();
   p->id = glCreateProgram();
   glAttachShader(p->id, vs);
