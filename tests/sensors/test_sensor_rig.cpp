@@ -288,7 +288,8 @@ TEST(SensorRig, ScenarioSensorSectionIsValidatedWithFieldNames) {
 }
 
 // Every scenario shipped in assets/scenarios loads, its sensors section included (so an example
-// cannot drift from the schema), and the degraded-sensors example really degrades what it says.
+// cannot drift from the schema), the degraded-sensors example really degrades what it says, and the
+// half-resolution example halves the pads' pixels over the same field.
 TEST(SensorRig, EveryShippedScenarioLoadsWithItsSensorSection) {
   int loaded = 0;
   for (const auto& e : std::filesystem::directory_iterator(std::string(TWIN_SOURCE_DIR) + "/assets/scenarios")) {
@@ -297,6 +298,13 @@ TEST(SensorRig, EveryShippedScenarioLoadsWithItsSensorSection) {
     const Scenario s = loadScenario(e.path().string());
     const SensorRigSettings rig = s.sensors ? loadSensorRigSettings(*s.sensors, s.physics.step_us) : defaultSensorRigSettings();
     ++loaded;
+    if (e.path().filename() == "half_resolution_tactile.yaml") {  // half the pixels, the same field
+      const TactileGrid full = defaultSensorRigSettings().gelsight.grid, half = rig.gelsight.grid;
+      EXPECT_EQ(2 * half.width_px, full.width_px);
+      EXPECT_EQ(2 * half.height_px, full.height_px);
+      EXPECT_NEAR(half.widthMm(), full.widthMm(), 1e-9);
+      EXPECT_NEAR(half.heightMm(), full.heightMm(), 1e-9);
+    }
     if (e.path().filename() != "degraded_sensors.yaml") continue;
     const SensorRigSettings d = defaultSensorRigSettings();
     EXPECT_GT(rig.ft.force_noise_sigma_N.x(), d.ft.force_noise_sigma_N.x());  // aged
@@ -307,5 +315,5 @@ TEST(SensorRig, EveryShippedScenarioLoadsWithItsSensorSection) {
     ASSERT_EQ(rig.lights.size(), 2u);
     EXPECT_EQ(rig.lights[1].kind, sensors::Light::Kind::Point);
   }
-  EXPECT_GE(loaded, 2);
+  EXPECT_GE(loaded, 3);
 }
