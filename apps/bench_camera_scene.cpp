@@ -102,7 +102,7 @@ void benchCameraScene(const std::string& scenario_path) {
   std::printf("| render + readback (submit + wait) | %.2f | %.2f |\n", quantile(render_ms, 0.5), quantile(render_ms, 0.9));
   std::printf("| process CPU time (all threads) | %.2f | %.2f |\n", quantile(probe.cpu_ms, 0.5), quantile(probe.cpu_ms, 0.9));
   // The driver's floor in the same minutes, on a context of its own: on a shared machine both
-  // figures move with the load, their ratio much less.
+  // figures move with the load, their ratio less.
   auto floor_context = sensors::EglContext::create();
   const double floor_ms = sensors::glFloorFrameMs(3, K.width_px, K.height_px, 6000, 100);
   std::printf("\nThe driver's floor, measured right after on the same thread (three targets of this size filled with\n");
