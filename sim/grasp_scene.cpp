@@ -86,7 +86,9 @@ ResolvedObject resolveObject(const Scenario& scenario) {
     r.mesh_O = buildObjectMesh(o);
     r.material = o.material;
     if (!o.damage_like.empty()) {
-      const CategorySpec& like = loadObjectCatalogFor(o).find(o.damage_like);
+      // The catalog must outlive `like`: find() returns a reference into it.
+      const ObjectCatalog catalog = loadObjectCatalogFor(o);
+      const CategorySpec& like = catalog.find(o.damage_like);
       r.has_damage_rule = true;
       r.damage_rule = like.damage_rule;
       r.damage_thresholds = nominalObjectInstance(like).damage_thresholds;
