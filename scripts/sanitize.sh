@@ -7,6 +7,7 @@
 # change to memory handling lands. Extra arguments go to ctest (e.g. -L sensors).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+bash scripts/setup_debian.sh  # the sanitizer runtimes come with gcc (build-essential)
 # _GLIBCXX_ASSERTIONS checks the bounds of std::vector::operator[] and friends, which ASan misses
 # where an index runs past size() but stays inside capacity().
 flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -D_GLIBCXX_ASSERTIONS"
