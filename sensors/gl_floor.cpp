@@ -112,7 +112,7 @@ double glFloorFrameMs(int targets, int width, int height, int triangles, int fra
   glDeleteRenderbuffers(4, rbs);
   glDeleteFramebuffers(1, &fbo);
   if (err != GL_NO_ERROR || centre_red < 127 || centre_red > 128)
-    throw EglError("GL floor: GL error 0x" + std::to_string(err) + " or nothing drawn (centre red " +
+    throw EglError("GL floor: GL error " + glEnumHex(err) + " or nothing drawn (centre red " +
                    std::to_string(centre_red) + ", expected 127 or 128)");
   std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
   return ms[ms.size() / 2];

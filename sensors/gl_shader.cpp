@@ -1,5 +1,7 @@
 #include "sensors/gl_shader.h"
 
+#include <cstdio>
+
 #include "sensors/egl_context.h"
 
 namespace twin::sensors {
@@ -18,6 +20,12 @@ GLuint compileShaderOrThrow(GLenum type, const std::string& source, const std::s
     throw EglError(who + ": shader compile failed: " + log);
   }
   return s;
+}
+
+std::string glEnumHex(GLenum code) {
+  char text[16];
+  std::snprintf(text, sizeof(text), "0x%X", static_cast<unsigned>(code));
+  return text;
 }
 
 }  // namespace twin::sensors

@@ -20,7 +20,7 @@ double nowSeconds() {
 
 void checkGl(const char* where) {
   const GLenum e = glGetError();
-  if (e != GL_NO_ERROR) throw EglError(std::string("mesh renderer: GL error 0x") + std::to_string(e) + " in " + where);
+  if (e != GL_NO_ERROR) throw EglError("mesh renderer: GL error " + glEnumHex(e) + " in " + where);
 }
 
 float encodeSrgb(float c) {
@@ -143,8 +143,8 @@ void MeshRenderer::ensureTargets(int width_px, int height_px) {
   rb_zbuffer_ = makeRb(GL_DEPTH_COMPONENT32F, GL_DEPTH_ATTACHMENT);
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE)
-    throw EglError("mesh renderer: framebuffer (RGBA8 + R32F + RGBA8 + DEPTH32F) incomplete, status 0x" +
-                   std::to_string(status) + " on " + context_->glRenderer());
+    throw EglError("mesh renderer: framebuffer (RGBA8 + R32F + RGBA8 + DEPTH32F) incomplete, status " +
+                   glEnumHex(status) + " on " + context_->glRenderer());
   const GLenum draw_buffers[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
   glDrawBuffers(3, draw_buffers);
   // GLES only guarantees RGBA/FLOAT reads of float targets; reading R32F as GL_RED (4x less data)
