@@ -121,16 +121,17 @@ void addBenchCommand(CLI::App& app) {
 #ifdef TWIN_HAVE_SENSORS
       if (s.sensors) loadSensorRigSettings(*s.sensors, s.physics.step_us);
 #endif
+      std::printf("# twin bench (Bullet %s, one thread)\n\n", bulletVersionString().c_str());
+      benchStepCost(*o);
+      if (!o->skip_grasp) benchGrasp(*o);
+      if (o->sensor_repeats > 0) benchSensorCost(o->scenario, o->sensor_repeats);
+      if (o->camera) benchCameraScene(o->scenario);
+      if (o->tactile) benchTactileScene(o->scenario);
     } catch (const InputError& e) {
-      std::cerr << "twin bench: error: " << e.what() << std::endl;
+      // Also one found once the grasp is set up (an object out of the arm's reach): the scenario's.
+      std::cerr << "twin bench: error: " << namingFile(e, o->scenario).what() << std::endl;
       throw CLI::RuntimeError(2);
     }
-    std::printf("# twin bench (Bullet %s, one thread)\n\n", bulletVersionString().c_str());
-    benchStepCost(*o);
-    if (!o->skip_grasp) benchGrasp(*o);
-    if (o->sensor_repeats > 0) benchSensorCost(o->scenario, o->sensor_repeats);
-    if (o->camera) benchCameraScene(o->scenario);
-    if (o->tactile) benchTactileScene(o->scenario);
   });
 }
 

@@ -121,7 +121,7 @@ int run(const RunOptions& o) {
                   << " tactile frames, ft.csv, tactile.csv and " << sheet << std::endl;
       }
 #else
-      throw InputError("", "--method", "this build has no controller (configure with -DTWIN_WITH_CONTROLLER=ON)");
+      throw InputError("command line", "--method", "this build has no controller (configure with -DTWIN_WITH_CONTROLLER=ON)");
 #endif
     } else if (o.dump_dir.empty()) {
       s = runScriptedEpisode(scenario, trace, &std::cerr);
@@ -135,7 +135,7 @@ int run(const RunOptions& o) {
       std::cerr << "twin run: dumped " << dump.cameraFrames() << " camera frames, " << dump.tactileFrames()
                 << " tactile frames, ft.csv, tactile.csv and " << sheet << std::endl;
 #else
-      throw InputError("", "--dump", "this build has no sensor emulators (configure with -DTWIN_WITH_SENSORS=ON)");
+      throw InputError("command line", "--dump", "this build has no sensor emulators (configure with -DTWIN_WITH_SENSORS=ON)");
 #endif
     }
     trace.close();
@@ -147,7 +147,7 @@ int run(const RunOptions& o) {
               << (dir / "summary.json").string() << " and trace.csv" << std::endl;
     return s.sim_failure ? 3 : 0;
   } catch (const InputError& e) {
-    return fail(e.what(), 2);
+    return fail(namingFile(e, o.scenario).what(), 2);  // e.g. an object out of the arm's reach
   } catch (const std::filesystem::filesystem_error& e) {
     // An output folder that cannot be made or written (--out or --dump under a file, no permission).
     return fail(e.path1().string() + ": " + e.code().message() +

@@ -26,6 +26,13 @@ class InputError : public std::runtime_error {
   std::string problem_;
 };
 
+/// `e` with `file` named where it named none: code below the file readers (the grasp's IK, the
+/// mesh generators, the physics world) knows the field but not the file the value came from, and
+/// the command that loaded that file names it when the error reaches it.
+inline InputError namingFile(const InputError& e, const std::string& file) {
+  return e.file().empty() ? InputError(file, e.field(), e.problem()) : e;
+}
+
 /// A broken internal invariant (a bug, not a user mistake).
 class InvariantError : public std::logic_error {
  public:

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/rng.h"
@@ -66,6 +68,23 @@ double fingerTipsBelowTcp(const RobotDescription& d) {
     }
   }
   return deepest;
+}
+
+// An object placed partly off the table top falls before the arm moves: the closed-loop run then
+// ends in a simulation failure ("escaped the workspace") and the scripted one in an IK error, neither
+// of which says what is wrong. The drawn placement (object.vary) is what is checked.
+void requireOnTable(const TetMesh& mesh_O, const Eigen::Isometry3d& X_WO, const std::string& file) {
+  const Eigen::Vector3d c = GraspScene::tablePose().translation(), h = GraspScene::tableHalfExtents();
+  for (const auto& p_O : mesh_O.nodes) {
+    const Eigen::Vector3d p = X_WO * p_O;
+    if (!(std::abs(p.x() - c.x()) <= h.x() && std::abs(p.y() - c.y()) <= h.y())) {
+      std::ostringstream m;
+      m << std::setprecision(4) << "the object at (" << X_WO.translation().x() << ", "
+        << X_WO.translation().y() << ") m reaches past the table top (x in [" << c.x() - h.x() << ", " << c.x() + h.x()
+        << "], y in [" << c.y() - h.y() << ", " << c.y() + h.y() << "] m, world frame) and would fall off it";
+      throw InputError(file, "object.position_xy_m", m.str());
+    }
+  }
 }
 
 }  // namespace
@@ -134,11 +153,11 @@ GraspScene::GraspScene(const Scenario& scenario)
   X_WO_start_.linear() = Eigen::AngleAxisd(resolved_.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   X_WO_start_.translation() = Eigen::Vector3d(resolved_.position_xy_m.x(), resolved_.position_xy_m.y(),
                                               -lo.z() + settings.soft_margin_m + settings.rigid_margin_m);
+  requireOnTable(mesh, X_WO_start_, scenario.source_file);
   try {
     object_ = &world_->addSoftBody(mesh, resolved_.material, X_WO_start_);
   } catch (const InputError& e) {
-    if (!e.file().empty()) throw;
-    throw InputError(scenario.source_file, e.field(), e.problem());  // the world does not know the file
+    throw namingFile(e, scenario.source_file);  // the world does not know the file
   }
   // Grasp frame: fingers close along its y axis, across the object's narrower horizontal side.
   X_WG_ = X_WO_start_;

@@ -79,6 +79,13 @@ TEST(TwinRun, BadScenarioGivesExitCodeTwoAndKeepsEarlierOutputs) {
   EXPECT_EQ(slurp(dir / "o" / "summary.json"), kEarlierSummary);
   EXPECT_NE(runTwin("run /nonexistent.yaml", &out), 0);
   EXPECT_NE(out.find("/nonexistent.yaml"), std::string::npos) << out;
+  // Found only once the grasp is planned, below the file readers: still named by the file (it
+  // read "<input>" until 2026-12-13).
+  std::ofstream(dir / "far.yaml") << "object:\n  position_xy_m: [-0.86, 0.46]\n";
+  EXPECT_EQ(runTwin("run " + (dir / "far.yaml").string() + " --out " + (dir / "o").string(), &out), 2) << out;
+  EXPECT_NE(out.find("far.yaml: field 'object.position_xy_m'"), std::string::npos) << out;
+  EXPECT_NE(out.find("out of the arm's reach"), std::string::npos) << out;
+  EXPECT_EQ(slurp(dir / "o" / "summary.json"), kEarlierSummary);
   fs::remove_all(dir);
 }
 

@@ -92,3 +92,27 @@ TEST(Scenario, UnstableSubstepsNameTheScenarioFile) {
     EXPECT_NE(m.find("substeps: auto"), std::string::npos) << m;
   }
 }
+
+// An object placed partly off the table would fall before the arm moves (a closed-loop run then
+// ended in "escaped the workspace"): the scene refuses it, naming the scenario file and the field.
+// The check is on the object's footprint, not its centre: a ball whose centre is over the table
+// but whose side overhangs the edge is refused too.
+TEST(Scenario, ObjectOffTheTableNamesTheScenarioFileAndTheTable) {
+  const std::string ball = "object:\n  size_m: [0.065, 0.065, 0.065]\n  cell_size_m: 0.013\n  position_xy_m: ";
+  auto sceneError = [&](const std::string& xy) {
+    try {
+      GraspScene scene(parseScenario(ConfigNode::loadString(ball + xy + "\n", "scn.yaml")));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  for (const std::string xy : {"[-0.95, -0.13]", "[-0.89, 0.0]", "[-0.45, 0.49]", "[-0.45, -1.0e300]"}) {
+    const std::string m = sceneError(xy);
+    EXPECT_NE(m.find("scn.yaml: field 'object.position_xy_m'"), std::string::npos) << xy << ": " << m;
+    EXPECT_NE(m.find("x in [-0.9, -0.2], y in [-0.5, 0.5] m"), std::string::npos) << xy << ": " << m;
+  }
+  // Inside by a few millimetres at the same edges: accepted.
+  EXPECT_EQ(sceneError("[-0.86, 0.0]"), "");
+  EXPECT_EQ(sceneError("[-0.45, 0.46]"), "");
+}
