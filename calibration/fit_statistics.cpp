@@ -9,8 +9,28 @@
 
 namespace twin::calibration {
 
+namespace {
+
+// Ceres's dense-SVD covariance crashed (a segfault inside Eigen's SVD) on a Jacobian holding
+// non-finite values, which a fit reaches when its data or its solve went non-finite: such a fit
+// has no covariance, and the caller reports its parameters without intervals.
+bool finiteAtSolution(ceres::Problem& problem, double residual_variance) {
+  if (!std::isfinite(residual_variance) || residual_variance < 0) return false;
+  double cost = 0;
+  std::vector<double> residuals;
+  ceres::CRSMatrix jacobian;
+  if (!problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, &residuals, nullptr, &jacobian)) return false;
+  auto finite = [](const std::vector<double>& v) {
+    return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+  };
+  return std::isfinite(cost) && finite(residuals) && finite(jacobian.values);
+}
+
+}  // namespace
+
 Eigen::MatrixXd parameterCovariance(ceres::Problem& problem, const std::vector<double*>& blocks,
                                     const std::vector<int>& sizes, double residual_variance) {
+  if (!finiteAtSolution(problem, residual_variance)) return {};
   ceres::Covariance::Options options;
   // Dense SVD tolerates the near-singular Jacobians of short loading segments and reports
   // rank deficiency instead of returning garbage.

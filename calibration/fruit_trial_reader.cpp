@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "calibration/csv_table.h"
+#include "calibration/squeeze_column_ranges.h"
 #include "core/error.h"
 
 namespace twin::calibration {
@@ -59,6 +60,7 @@ std::vector<FruitTrialIndexEntry> readFruitTrialIndex(const std::string& path) {
 
 SqueezeTrial readFruitSqueezeTrial(const std::string& path, const std::string& fruit) {
   const NumericTable table = toNumericTable(readTextCsv(path), {"t_s", "force_N", "position_mm"}, {"goal_force_N"});
+  requirePlausibleSqueezeColumns(table);
   SqueezeTrial trial;
   trial.file = path;
   trial.category = fruit;

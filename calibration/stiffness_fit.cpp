@@ -199,7 +199,7 @@ LinearStiffnessFit fitLinearStiffness(const LoadingCurve& c, double huber_scale_
     fit.f0_sd = sd[0];
     fit.k_sd = sd[1];
   }
-  fit.ok = true;
+  fit.ok = summary.IsSolutionUsable() && std::isfinite(fit.f0_N) && std::isfinite(fit.k_N_per_mm);
   return fit;
 }
 

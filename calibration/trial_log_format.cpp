@@ -2,10 +2,12 @@
 
 #include <cstdio>
 #include <sstream>
+#include <utility>
 
 #include "calibration/atomic_file.h"
 #include "calibration/csv_table.h"
 #include "calibration/fruit_trial_reader.h"
+#include "calibration/squeeze_column_ranges.h"
 #include "core/error.h"
 
 namespace twin::calibration {
@@ -43,13 +45,22 @@ void readCommonMetadata(const NumericTable& t, SqueezeTrial& trial) {
       throw InputError(t.file, "outcome", where(t, "outcome") + ": expected ruptured, intact or unknown, found '" + out->second + "'");
     trial.outcome = out->second;
   }
-  if (t.metadata.count("rupture_force_N")) trial.rupture_force_N = metaNumber(t, "rupture_force_N", 0);
+  if (t.metadata.count("rupture_force_N")) {
+    trial.rupture_force_N = metaNumber(t, "rupture_force_N", 0);
+    requirePlausibleMetadataForce(t, "rupture_force_N", *trial.rupture_force_N);
+  }
   if (trial.outcome == "ruptured" && !trial.rupture_force_N)
     throw InputError(t.file, "rupture_force_N", "outcome is 'ruptured', so a '# rupture_force_N: F' line is expected");
   trial.fingertip.a_N_per_mm2 = metaNumber(t, "fingertip_a_N_per_mm2", 0);
   trial.fingertip.b_N_per_mm = metaNumber(t, "fingertip_b_N_per_mm", 0);
-  if (trial.fingertip.a_N_per_mm2 < 0 || trial.fingertip.b_N_per_mm < 0)
-    throw InputError(t.file, "fingertip_a_N_per_mm2", "expected non-negative pad coefficients");
+  // Non-negative, and below 1e4: the pads of the fruit data are 1.6-4.3 N/mm^2 and 2.4-4.4 N/mm.
+  for (const auto& [key, v] : {std::pair<const char*, double>{"fingertip_a_N_per_mm2", trial.fingertip.a_N_per_mm2},
+                               {"fingertip_b_N_per_mm", trial.fingertip.b_N_per_mm}})
+    if (!(v >= 0 && v <= 1e4)) {
+      char found[32];
+      std::snprintf(found, sizeof found, "%g", v);
+      throw InputError(t.file, key, where(t, key) + ": expected a pad coefficient in [0, 10000] (0, 0 = rigid pads), found " + found);
+    }
   auto name = t.metadata.find("fingertip");
   trial.fingertip.name = name != t.metadata.end() ? name->second : (trial.fingertip.isRigid() ? "rigid" : "from log");
 }
@@ -120,6 +131,7 @@ SqueezeTrial parseTwinTrialLog(const std::string& text, const std::string& origi
   for (const char* c : {"gripper_aperture_mm", "gripper_force_N", "tactile_force_N"}) required.push_back(c);
   const NumericTable t = toNumericTable(parseTextCsv(text, origin), required, {"goal_force_N"});
   requireFormat(t, "twin-trial-v1");
+  requirePlausibleSqueezeColumns(t);
   SqueezeTrial trial;
   trial.file = origin;
   trial.format = "twin-trial-v1";
@@ -140,6 +152,7 @@ SqueezeTrial parseRigExportLog(const std::string& text, const std::string& origi
   const NumericTable t = toNumericTable(parseTextCsv(text, origin), {"t_s", "gripper_aperture_mm"},
                                         {"gelsight_force_N", "gripper_force_N", "goal_force_N"});
   requireFormat(t, "rig-export-v1");
+  requirePlausibleSqueezeColumns(t);
   SqueezeTrial trial;
   trial.file = origin;
   trial.format = "rig-export-v1";
