@@ -45,7 +45,26 @@ std::string elementFromUrdfdomMessage(const std::string& message) {
   return "";
 }
 
-Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
+// urdfdom takes any number strtod takes: "inf" and 1e308 reach us as values, and must stop here.
+// The bounds are far past any robot arm's (a link 10 m long, an origin 100 m away, a link of 10 t),
+// so that they catch corrupt files, never a real robot.
+constexpr double kMaxLength_m = 10, kMaxOffset_m = 100, kMaxMass_kg = 1e4;
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+Eigen::Isometry3d toIsometry(const urdf::Pose& pose, const std::string& urdf_path, const std::string& element) {
+  const double p[3] = {pose.position.x, pose.position.y, pose.position.z};
+  for (double c : p)
+    if (!(std::abs(c) <= kMaxOffset_m))
+      throw InputError(urdf_path, element, "origin xyz has " + number(c) + ", expected a finite offset within " +
+                                               number(kMaxOffset_m) + " m");
+  const double q[4] = {pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z};
+  for (double c : q)
+    if (!std::isfinite(c)) throw InputError(urdf_path, element, "origin rpy is not finite, expected angles in radians");
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
   X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
@@ -72,10 +91,11 @@ std::string resolveMesh(const std::string& urdf_path, const std::string& element
 GeometryDescription toGeometry(const urdf::Geometry& g, const urdf::Pose& origin, const std::string& urdf_path,
                                const std::string& element) {
   GeometryDescription out;
-  out.X_LG = toIsometry(origin);
+  out.X_LG = toIsometry(origin, urdf_path, element);
   auto positive = [&](double v, const char* what) {
-    if (!(v > 0)) {
-      throw InputError(urdf_path, element, std::string(what) + " is " + std::to_string(v) + ", expected > 0");
+    if (!(v > 0 && v <= kMaxLength_m)) {
+      throw InputError(urdf_path, element,
+                       std::string(what) + " is " + number(v) + ", expected a length in (0, " + number(kMaxLength_m) + "] m");
     }
     return v;
   };
@@ -103,6 +123,9 @@ GeometryDescription toGeometry(const urdf::Geometry& g, const urdf::Pose& origin
       out.type = GeometryDescription::Type::kMesh;
       out.mesh_path = resolveMesh(urdf_path, element, m.filename);
       out.mesh_scale = Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z);
+      for (double c : {m.scale.x, m.scale.y, m.scale.z})
+        if (!(std::abs(c) > 0 && std::abs(c) <= 1e3))
+          throw InputError(urdf_path, element, "mesh scale has " + number(c) + ", expected non-zero factors within 1000");
       break;
     }
   }
@@ -115,13 +138,15 @@ LinkDescription toLink(const urdf::Link& l, const std::string& urdf_path) {
   const std::string element = "link '" + l.name + "'";
   if (l.inertial) {
     const auto& in = *l.inertial;
-    if (!(in.mass > 0) || !std::isfinite(in.mass)) {
+    if (!(in.mass > 0 && in.mass <= kMaxMass_kg)) {
       throw InputError(urdf_path, element,
-                       "inertial mass is " + std::to_string(in.mass) +
-                           " kg, expected > 0 (omit <inertial> for a massless frame)");
+                       "inertial mass is " + number(in.mass) + " kg, expected a mass in (0, " + number(kMaxMass_kg) +
+                           "] kg (omit <inertial> for a massless frame)");
     }
+    for (double c : {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz})
+      if (!std::isfinite(c)) throw InputError(urdf_path, element, "inertia has " + number(c) + ", expected finite kg m^2");
     out.mass_kg = in.mass;
-    out.X_LI = toIsometry(in.origin);
+    out.X_LI = toIsometry(in.origin, urdf_path, element + " inertial");
     out.I_I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
     const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(out.I_I).eigenvalues();
     // Principal moments of a real body are positive and obey I1 + I2 >= I3 (sorted ascending).
@@ -148,7 +173,7 @@ JointDescription toJoint(const urdf::Joint& j, const std::string& urdf_path) {
   const std::string element = "joint '" + j.name + "'";
   out.parent_link = j.parent_link_name;
   out.child_link = j.child_link_name;
-  out.X_PJ = toIsometry(j.parent_to_joint_origin_transform);
+  out.X_PJ = toIsometry(j.parent_to_joint_origin_transform, urdf_path, element);
   switch (j.type) {
     case urdf::Joint::REVOLUTE: out.type = JointDescription::Type::kRevolute; break;
     case urdf::Joint::CONTINUOUS: out.type = JointDescription::Type::kContinuous; break;
@@ -159,13 +184,14 @@ JointDescription toJoint(const urdf::Joint& j, const std::string& urdf_path) {
   }
   if (!out.moves()) return out;
   const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
-  if (!(axis.norm() > 1e-9)) throw InputError(urdf_path, element, "axis is zero, expected a direction");
+  if (!(axis.norm() > 1e-9) || !axis.allFinite())
+    throw InputError(urdf_path, element, "axis is zero or not finite, expected a direction");
   out.axis_J = axis.normalized();
   if (j.dynamics) {
     out.damping = j.dynamics->damping;
     out.friction = j.dynamics->friction;
-    if (out.damping < 0 || out.friction < 0) {
-      throw InputError(urdf_path, element, "dynamics damping/friction must be >= 0");
+    if (!(out.damping >= 0 && out.friction >= 0) || !std::isfinite(out.damping) || !std::isfinite(out.friction)) {
+      throw InputError(urdf_path, element, "dynamics damping/friction must be finite and >= 0");
     }
   }
   if (out.type == JointDescription::Type::kContinuous) {
@@ -185,9 +211,11 @@ JointDescription toJoint(const urdf::Joint& j, const std::string& urdf_path) {
                      "limit lower " + std::to_string(out.lower) + " > upper " + std::to_string(out.upper) +
                          ", expected lower <= upper");
   }
-  if (!(out.effort > 0) || !(out.velocity > 0)) {
-    throw InputError(urdf_path, element, "limit effort and velocity must be > 0 for a moving joint");
+  if (!(out.effort > 0) || !(out.velocity > 0) || !std::isfinite(out.effort) || !std::isfinite(out.velocity)) {
+    throw InputError(urdf_path, element, "limit effort and velocity must be finite and > 0 for a moving joint");
   }
+  if (out.type != JointDescription::Type::kContinuous && !(std::isfinite(out.lower) && std::isfinite(out.upper)))
+    throw InputError(urdf_path, element, "limit lower and upper must be finite (a joint without limits is continuous)");
   return out;
 }
 
@@ -207,14 +235,19 @@ RobotDescription loadUrdf(const std::string& urdf_path) {
     model = urdf::parseURDF(text.str());
     console_bridge::restorePreviousOutputHandler();
   }
-  if (!model) {
+  // urdfdom 3.0 logs an element it cannot parse (e.g. a cylinder radius "abc") and then leaves it
+  // out and returns the rest of the model: a link would silently lose its collision shape. Any
+  // error it logged makes the file invalid.
+  if (!model || !capture.errors.empty()) {
     std::string detail = capture.errors.empty() ? std::string("unknown error") : capture.errors.front();
     for (std::size_t i = 1; i < capture.errors.size(); ++i) detail += "; " + capture.errors[i];
     std::string element;
     for (const auto& e : capture.errors) {
       if (element.empty()) element = elementFromUrdfdomMessage(e);
     }
-    throw InputError(urdf_path, element, "invalid URDF (expected well-formed XML with a single link tree): " + detail);
+    throw InputError(urdf_path, element,
+                     model ? "an element could not be parsed (expected valid numbers and attributes): " + detail
+                           : "invalid URDF (expected well-formed XML with a single link tree): " + detail);
   }
 
   RobotDescription robot;

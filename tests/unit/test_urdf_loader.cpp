@@ -132,7 +132,7 @@ TEST_F(BrokenUrdf, JointWithMissingLinkNamesJointAndLink) {
 TEST_F(BrokenUrdf, NonPositiveMassNamesLink) {
   const std::string msg = errorOf(write(robot(link("a") + link("light", "-0.5") + joint("j", "a", "light"))));
   EXPECT_NE(msg.find("link 'light'"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("expected > 0"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("expected a mass in (0, 10000] kg"), std::string::npos) << msg;
 }
 
 TEST_F(BrokenUrdf, IndefiniteInertiaNamesLink) {
@@ -160,6 +160,29 @@ TEST_F(BrokenUrdf, RevoluteWithoutLimitsNamesJoint) {
       link("a") + link("b") +
       "<joint name=\"nolim\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"0 0 1\"/></joint>")));
   EXPECT_NE(msg.find("nolim"), std::string::npos) << msg;
+}
+
+// urdfdom 3.0 logs a value it cannot parse and returns the model without that element, so a link
+// silently lost its collision shape (found by a fuzz of the shipped URDF, 2026-12-13).
+TEST_F(BrokenUrdf, AnUnparsableValueIsAnErrorNotADroppedShape) {
+  auto shape = [](const std::string& geometry, const std::string& origin = "0 0 0") {
+    return "<link name=\"s\"><collision><origin xyz=\"" + origin + "\" rpy=\"0 0 0\"/><geometry>" + geometry +
+           "</geometry></collision></link><joint name=\"f\" type=\"fixed\"><parent link=\"a\"/><child link=\"s\"/></joint>";
+  };
+  std::string msg = errorOf(write(robot(link("a") + shape("<cylinder radius=\"abc\" length=\"0.1\"/>"))));
+  EXPECT_NE(msg.find("field 'link 's''"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("radius [abc] is not a valid float"), std::string::npos) << msg;
+  // Numbers strtod takes but no robot has: named with the bound they break.
+  msg = errorOf(write(robot(link("a") + shape("<cylinder radius=\"1e308\" length=\"0.1\"/>"))));
+  EXPECT_NE(msg.find("cylinder radius is 1e+308, expected a length in (0, 10] m"), std::string::npos) << msg;
+  msg = errorOf(write(robot(link("a") + shape("<box size=\"0.1 0.1 0.1\"/>", "1e308 0 0"))));
+  EXPECT_NE(msg.find("origin xyz has 1e+308, expected a finite offset within 100 m"), std::string::npos) << msg;
+  msg = errorOf(write(robot(link("a") + link("heavy", "1e308") + joint("j", "a", "heavy"))));
+  EXPECT_NE(msg.find("link 'heavy'"), std::string::npos) << msg;
+  // The same shapes with plausible numbers load.
+  EXPECT_EQ(loadUrdf(write(robot(link("a") + shape("<cylinder radius=\"0.05\" length=\"0.1\"/>", "0.1 0 0"))))
+                .links.size(),
+            2u);
 }
 
 }  // namespace
