@@ -1,6 +1,5 @@
 #include "calibration/squeeze_column_ranges.h"
 
-#include <cstdio>
 #include <string>
 
 #include "core/error.h"
@@ -34,12 +33,6 @@ constexpr ColumnRange kRanges[] = {
     {"ft_tz_Nm", -1e3, 1e3, "a wrist torque in newton metres"},
 };
 
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 }  // namespace
 
 void requirePlausibleSqueezeColumns(const NumericTable& t) {
@@ -49,8 +42,8 @@ void requirePlausibleSqueezeColumns(const NumericTable& t) {
     for (std::size_t i = 0; i < values.size(); ++i) {
       if (values[i] >= r.lo && values[i] <= r.hi) continue;
       throw InputError(t.file, r.name,
-                       "line " + std::to_string(t.line_of_row[i]) + ": " + number(values[i]) + " is outside [" +
-                           number(r.lo) + ", " + number(r.hi) + "]; expected " + r.what);
+                       "line " + std::to_string(t.line_of_row[i]) + ": " + numberForMessage(values[i]) + " is outside [" +
+                           numberForMessage(r.lo) + ", " + numberForMessage(r.hi) + "]; expected " + r.what);
     }
   }
 }
@@ -59,7 +52,7 @@ void requirePlausibleMetadataForce(const NumericTable& t, const std::string& key
   if (value_N > 0 && value_N <= 1e4) return;
   const auto line = t.metadata_line.find(key);
   const std::string where = line == t.metadata_line.end() ? "header" : "line " + std::to_string(line->second);
-  throw InputError(t.file, key, where + ": expected a force in (0, 10000] N, found " + number(value_N));
+  throw InputError(t.file, key, where + ": expected a force in (0, 10000] N, found " + numberForMessage(value_N));
 }
 
 }  // namespace twin::calibration

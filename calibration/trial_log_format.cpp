@@ -56,11 +56,9 @@ void readCommonMetadata(const NumericTable& t, SqueezeTrial& trial) {
   // Non-negative, and below 1e4: the pads of the fruit data are 1.6-4.3 N/mm^2 and 2.4-4.4 N/mm.
   for (const auto& [key, v] : {std::pair<const char*, double>{"fingertip_a_N_per_mm2", trial.fingertip.a_N_per_mm2},
                                {"fingertip_b_N_per_mm", trial.fingertip.b_N_per_mm}})
-    if (!(v >= 0 && v <= 1e4)) {
-      char found[32];
-      std::snprintf(found, sizeof found, "%g", v);
-      throw InputError(t.file, key, where(t, key) + ": expected a pad coefficient in [0, 10000] (0, 0 = rigid pads), found " + found);
-    }
+    if (!(v >= 0 && v <= 1e4))
+      throw InputError(t.file, key, where(t, key) + ": expected a pad coefficient in [0, 10000] (0, 0 = rigid pads), found " +
+                                        numberForMessage(v));
   auto name = t.metadata.find("fingertip");
   trial.fingertip.name = name != t.metadata.end() ? name->second : (trial.fingertip.isRigid() ? "rigid" : "from log");
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Errors that reach a user. Every message names where the problem is (file, field) and what was
 // expected, so that a bad scenario or URDF can be fixed without reading source code.
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -25,6 +26,14 @@ class InputError : public std::runtime_error {
   std::string field_;
   std::string problem_;
 };
+
+/// A number as a message shows what was found: six significant digits, so that 1e308 reads
+/// "1e+308" and not the 309 digits of std::to_string.
+inline std::string numberForMessage(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 
 /// `e` with `file` named where it named none: code below the file readers (the grasp's IK, the
 /// mesh generators, the physics world) knows the field but not the file the value came from, and

@@ -15,12 +15,6 @@ constexpr const char* kBasis = "twin_contact_law";
 constexpr double kMaxModulus_Pa = 1e10, kMinModulus_Pa = 100;
 constexpr double kMaxPressure_kPa = 1e4, kMaxOtherThreshold = 50;
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 /// A number in (lo, hi] (lo = 0: "positive"). A null that the writer explained (a `reason` beside it)
 /// is reported with that reason: the value was not computed, not mistyped.
 double positiveNumber(const ConfigNode& n, const YAML::Node& raw, const std::string& key, double lo, double hi) {
@@ -30,8 +24,8 @@ double positiveNumber(const ConfigNode& n, const YAML::Node& raw, const std::str
     n.fail(key, why);
   }
   const double v = n.number(key);  // a string or a list: "expected a finite number, found ..."
-  if (!(v > 0)) n.fail(key, "expected a positive number, found " + num(v));
-  if (v < lo || v > hi) n.fail(key, "expected a number in [" + num(lo) + ", " + num(hi) + "], found " + num(v));
+  if (!(v > 0)) n.fail(key, "expected a positive number, found " + numberForMessage(v));
+  if (v < lo || v > hi) n.fail(key, "expected a number in [" + numberForMessage(lo) + ", " + numberForMessage(hi) + "], found " + numberForMessage(v));
   return v;
 }
 
@@ -49,7 +43,7 @@ void applyModulus(const ConfigNode& obj, const YAML::Node& raw, CategorySpec& sp
   if (e.has("p10") || e.has("p90")) {
     const double p10 = positiveNumber(e, re, "p10", kMinModulus_Pa, kMaxModulus_Pa);
     const double p90 = positiveNumber(e, re, "p90", kMinModulus_Pa, kMaxModulus_Pa);
-    if (!(p10 <= value && value <= p90)) e.fail("value", "expected p10 <= value <= p90, found " + num(p10) + ", " + num(value) + ", " + num(p90));
+    if (!(p10 <= value && value <= p90)) e.fail("value", "expected p10 <= value <= p90, found " + numberForMessage(p10) + ", " + numberForMessage(value) + ", " + numberForMessage(p90));
     v.range = {p10, p90};
   } else {
     // Keep the catalog's relative spread around the new nominal.

@@ -50,18 +50,12 @@ std::string elementFromUrdfdomMessage(const std::string& message) {
 // so that they catch corrupt files, never a real robot.
 constexpr double kMaxLength_m = 10, kMaxOffset_m = 100, kMaxMass_kg = 1e4;
 
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 Eigen::Isometry3d toIsometry(const urdf::Pose& pose, const std::string& urdf_path, const std::string& element) {
   const double p[3] = {pose.position.x, pose.position.y, pose.position.z};
   for (double c : p)
     if (!(std::abs(c) <= kMaxOffset_m))
-      throw InputError(urdf_path, element, "origin xyz has " + number(c) + ", expected a finite offset within " +
-                                               number(kMaxOffset_m) + " m");
+      throw InputError(urdf_path, element, "origin xyz has " + numberForMessage(c) + ", expected a finite offset within " +
+                                               numberForMessage(kMaxOffset_m) + " m");
   const double q[4] = {pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z};
   for (double c : q)
     if (!std::isfinite(c)) throw InputError(urdf_path, element, "origin rpy is not finite, expected angles in radians");
@@ -95,7 +89,7 @@ GeometryDescription toGeometry(const urdf::Geometry& g, const urdf::Pose& origin
   auto positive = [&](double v, const char* what) {
     if (!(v > 0 && v <= kMaxLength_m)) {
       throw InputError(urdf_path, element,
-                       std::string(what) + " is " + number(v) + ", expected a length in (0, " + number(kMaxLength_m) + "] m");
+                       std::string(what) + " is " + numberForMessage(v) + ", expected a length in (0, " + numberForMessage(kMaxLength_m) + "] m");
     }
     return v;
   };
@@ -125,7 +119,7 @@ GeometryDescription toGeometry(const urdf::Geometry& g, const urdf::Pose& origin
       out.mesh_scale = Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z);
       for (double c : {m.scale.x, m.scale.y, m.scale.z})
         if (!(std::abs(c) > 0 && std::abs(c) <= 1e3))
-          throw InputError(urdf_path, element, "mesh scale has " + number(c) + ", expected non-zero factors within 1000");
+          throw InputError(urdf_path, element, "mesh scale has " + numberForMessage(c) + ", expected non-zero factors within 1000");
       break;
     }
   }
@@ -140,11 +134,11 @@ LinkDescription toLink(const urdf::Link& l, const std::string& urdf_path) {
     const auto& in = *l.inertial;
     if (!(in.mass > 0 && in.mass <= kMaxMass_kg)) {
       throw InputError(urdf_path, element,
-                       "inertial mass is " + number(in.mass) + " kg, expected a mass in (0, " + number(kMaxMass_kg) +
+                       "inertial mass is " + numberForMessage(in.mass) + " kg, expected a mass in (0, " + numberForMessage(kMaxMass_kg) +
                            "] kg (omit <inertial> for a massless frame)");
     }
     for (double c : {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz})
-      if (!std::isfinite(c)) throw InputError(urdf_path, element, "inertia has " + number(c) + ", expected finite kg m^2");
+      if (!std::isfinite(c)) throw InputError(urdf_path, element, "inertia has " + numberForMessage(c) + ", expected finite kg m^2");
     out.mass_kg = in.mass;
     out.X_LI = toIsometry(in.origin, urdf_path, element + " inertial");
     out.I_I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
