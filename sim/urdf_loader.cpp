@@ -89,7 +89,8 @@ GeometryDescription toGeometry(const urdf::Geometry& g, const urdf::Pose& origin
   auto positive = [&](double v, const char* what) {
     if (!(v > 0 && v <= kMaxLength_m)) {
       throw InputError(urdf_path, element,
-                       std::string(what) + " is " + numberForMessage(v) + ", expected a length in (0, " + numberForMessage(kMaxLength_m) + "] m");
+                       std::string(what) + " is " + numberForMessage(v) + ", expected a length in (0, " +
+                           numberForMessage(kMaxLength_m) + "] m");
     }
     return v;
   };
@@ -134,11 +135,12 @@ LinkDescription toLink(const urdf::Link& l, const std::string& urdf_path) {
     const auto& in = *l.inertial;
     if (!(in.mass > 0 && in.mass <= kMaxMass_kg)) {
       throw InputError(urdf_path, element,
-                       "inertial mass is " + numberForMessage(in.mass) + " kg, expected a mass in (0, " + numberForMessage(kMaxMass_kg) +
-                           "] kg (omit <inertial> for a massless frame)");
+                       "inertial mass is " + numberForMessage(in.mass) + " kg, expected a mass in (0, " +
+                           numberForMessage(kMaxMass_kg) + "] kg (omit <inertial> for a massless frame)");
     }
     for (double c : {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz})
-      if (!std::isfinite(c)) throw InputError(urdf_path, element, "inertia has " + numberForMessage(c) + ", expected finite kg m^2");
+      if (!std::isfinite(c))
+        throw InputError(urdf_path, element, "inertia has " + numberForMessage(c) + ", expected finite kg m^2");
     out.mass_kg = in.mass;
     out.X_LI = toIsometry(in.origin, urdf_path, element + " inertial");
     out.I_I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
