@@ -64,9 +64,9 @@ Vector6d ScriptedGrasp::solveIk(const Eigen::Isometry3d& X_WT, const Vector6d& s
   const IkResult r = kin_.inverseKinematics(X_WT, seed);
   if (!r.success)
     throw InputError("", "object.position_xy_m",
-                     "the grasp pose at (" + std::to_string(X_WT.translation().x()) + ", " +
-                         std::to_string(X_WT.translation().y()) + ", " + std::to_string(X_WT.translation().z()) +
-                         ") m is out of the arm's reach (IK residual " + std::to_string(r.position_error_m) + " m)");
+                     "the grasp pose at (" + numberForMessage(X_WT.translation().x()) + ", " +
+                         numberForMessage(X_WT.translation().y()) + ", " + numberForMessage(X_WT.translation().z()) +
+                         ") m is out of the arm's reach (IK residual " + numberForMessage(r.position_error_m) + " m)");
   return r.q;
 }
 
