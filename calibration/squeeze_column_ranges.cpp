@@ -48,11 +48,4 @@ void requirePlausibleSqueezeColumns(const NumericTable& t) {
   }
 }
 
-void requirePlausibleMetadataForce(const NumericTable& t, const std::string& key, double value_N) {
-  if (value_N > 0 && value_N <= 1e4) return;
-  const auto line = t.metadata_line.find(key);
-  const std::string where = line == t.metadata_line.end() ? "header" : "line " + std::to_string(line->second);
-  throw InputError(t.file, key, where + ": expected a force in (0, 10000] N, found " + numberForMessage(value_N));
-}
-
 }  // namespace twin::calibration

@@ -12,7 +12,4 @@ namespace twin::calibration {
 /// of a known squeeze column (those present in `t`) outside its range.
 void requirePlausibleSqueezeColumns(const NumericTable& t);
 
-/// A metadata force (e.g. `# rupture_force_N: F`) in (0, 1e4] N, or an InputError naming its line.
-void requirePlausibleMetadataForce(const NumericTable& t, const std::string& key, double value_N);
-
 }  // namespace twin::calibration

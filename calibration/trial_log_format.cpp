@@ -47,7 +47,10 @@ void readCommonMetadata(const NumericTable& t, SqueezeTrial& trial) {
   }
   if (t.metadata.count("rupture_force_N")) {
     trial.rupture_force_N = metaNumber(t, "rupture_force_N", 0);
-    requirePlausibleMetadataForce(t, "rupture_force_N", *trial.rupture_force_N);
+    const double f = *trial.rupture_force_N;
+    if (!(f > 0 && f <= 1e4))
+      throw InputError(t.file, "rupture_force_N",
+                       where(t, "rupture_force_N") + ": expected a force in (0, 10000] N, found " + numberForMessage(f));
   }
   if (trial.outcome == "ruptured" && !trial.rupture_force_N)
     throw InputError(t.file, "rupture_force_N", "outcome is 'ruptured', so a '# rupture_force_N: F' line is expected");
