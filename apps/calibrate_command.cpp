@@ -258,7 +258,14 @@ void runSqueezeCheck(const CalibrateArgs& a) {
   spec.pad_friction = a.pad_friction;
   spec.closure_rate_m_s = a.rate_mm_s * 1e-3;
   if (a.density > 0) spec.material.density_kg_m3 = a.density;
-  std::cout << cal::formatHertzCheck(cal::checkAgainstHertz(spec), spec);
+  const cal::HertzCheck check = cal::checkAgainstHertz(spec);
+  std::cout << cal::formatHertzCheck(check, spec);
+  if (!check.squeeze.finite) {
+    // The rows before the blow-up are printed above; what follows them is not a measurement.
+    std::cerr << "twin calibrate: simulation failure: the squeeze went non-finite at t = "
+              << twin::numberForMessage(check.squeeze.nonfinite_t_s) << " s\n";
+    throw CLI::RuntimeError(3);  // README "Exit codes"
+  }
 }
 
 std::string joinArgs(const std::string& sub, const CalibrateArgs& a) {
@@ -289,7 +296,7 @@ void addCalibrateCommand(CLI::App& app) {
                 "Skip the twin mapping (one Bullet squeeze per category): the overlay's twin values are then null "
                 "and the twin refuses to load it");
   fit->add_option("--trials", args->extra_trials, "Extra labelled trials (twin-trial-v1 or rig-export-v1 files)");
-  fit->add_option("--node-step", args->node_step_N, "Spacing of the until-force nodes, N")->check(twin::cli::positiveNumber());
+  fit->add_option("--node-step", args->node_step_N, "Spacing of the until-force nodes, N")->check(twin::cli::numberIn(0.05, 50, "N"));
   fit->callback([args] { guarded([&] { runFit(*args); }); });
 
   CLI::App* predict = cal_cmd->add_subcommand(
@@ -299,7 +306,7 @@ void addCalibrateCommand(CLI::App& app) {
   predict->add_option("--category", args->category, "Object category in the model, e.g. kiwi")->required();
   predict->add_option("--until-force", args->until_force_N, "Use only samples before the force first exceeds this, N")
       ->required()
-      ->check(twin::cli::positiveNumber());
+      ->check(twin::cli::numberIn(0.01, 1e4, "N"));
   predict->add_option("files", args->files, "Trial files (fruit-squeeze, twin-trial-v1 or rig-export-v1)")->required();
   predict->callback([args] { guarded([&] { runPredict(*args); }); });
 
@@ -319,7 +326,7 @@ void addCalibrateCommand(CLI::App& app) {
 
   CLI::App* bench = cal_cmd->add_subcommand("bench", "Time loading and fitting all trials (target: fit < 5 s)");
   bench->add_option("--data", args->data_dir, data_help);
-  bench->add_option("--repeat", args->repeat, "Number of timed fits")->check(twin::cli::positiveNumber());
+  bench->add_option("--repeat", args->repeat, "Number of timed fits")->check(twin::cli::integerIn(1, 1000, "an integer in [1, 1000]"));
   bench->callback([args] { guarded([&] { runBench(*args); }); });
 
   CLI::App* replay = cal_cmd->add_subcommand(
@@ -329,7 +336,7 @@ void addCalibrateCommand(CLI::App& app) {
   replay->add_option("--model", args->model, "Model file from `twin calibrate fit`: take each fruit's geometry from it");
   replay->add_option("--fruit", args->fruits, "Categories to replay, e.g. kiwi,mango (default: all)");
   replay->add_option("--trials", args->max_trials, "Replay the first N trials of each fruit in trials.csv order (default: all)")
-      ->check(twin::cli::positiveNumber());
+      ->check(twin::cli::integerIn(1, 1000000, "an integer in [1, 1000000]"));
   replay->add_option("--modulus", args->modulus,
                      "twin: E fitted against the twin's own contact law (default); hertz: the Hertz-mapped E of the catalog")
       ->check(CLI::IsMember({"twin", "hertz"}));
@@ -340,20 +347,26 @@ void addCalibrateCommand(CLI::App& app) {
       "squeeze-check", "One Bullet squeeze of a sphere between two flat pads against Hertz (defaults: the mesh, "
                        "material and pads the replay and the twin recovery test use, closed by 3 mm at 10 mm/s, "
                        "where the replay closes at 20 mm/s)");
-  check->add_option("--radius-mm", args->radius_mm, "Sphere radius, mm")->check(twin::cli::positiveNumber());
-  check->add_option("--modulus-Pa", args->youngs_Pa, "Young's modulus, Pa")->check(twin::cli::positiveNumber());
-  check->add_option("--poisson", args->poisson, "Poisson ratio")->check(CLI::Range(0.0, 0.49));
+  // Ranges: the scenario's for the material (docs/scenario.md), a few millimetres to a melon for
+  // the radius, and mesh and speed limits inside which one squeeze ends within minutes.
+  check->add_option("--radius-mm", args->radius_mm, "Sphere radius, mm")->check(twin::cli::numberIn(1, 250, "mm"));
+  check->add_option("--modulus-Pa", args->youngs_Pa, "Young's modulus, Pa")->check(twin::cli::numberIn(1e2, 1e10, "Pa"));
+  check->add_option("--poisson", args->poisson, "Poisson ratio")->check(twin::cli::numberIn(0, 0.49, ""));
   check->add_option("--closure-mm", args->closure_mm,
                     "Closure at the end of the ramp (both contacts), mm; at most 20 % of the diameter")
-      ->check(twin::cli::positiveNumber());
-  check->add_option("--cells", args->cells, "Cells across the underlying cube-sphere (even)")->check(twin::cli::positiveNumber());
-  check->add_option("--polar-grading", args->polar_grading, "Surface spacing at the poles relative to uniform, (0, 1]");
-  check->add_option("--depth-grading", args->depth_grading, "Thinning of the surface layer at the poles, [0, 1)");
+      ->check(twin::cli::numberIn(0.01, 100, "mm"));
+  check->add_option("--cells", args->cells, "Cells across the underlying cube-sphere (even)")
+      ->check(twin::cli::integerIn(4, 32, "an even integer in [4, 32]"));
+  check->add_option("--polar-grading", args->polar_grading, "Surface spacing at the poles relative to uniform")
+      ->check(twin::cli::numberIn(0.05, 1, ""));
+  check->add_option("--depth-grading", args->depth_grading, "Thinning of the surface layer at the poles")
+      ->check(twin::cli::numberIn(0, 0.95, ""));
   check->add_flag("--full", args->full_sphere, "Simulate the full sphere instead of the hemisphere on its mirror plane");
-  check->add_option("--pad-friction", args->pad_friction, "Pad friction coefficient")->check(twin::cli::nonNegativeNumber());
+  check->add_option("--pad-friction", args->pad_friction, "Pad friction coefficient")->check(twin::cli::numberIn(0, 5, ""));
   check->add_option("--density", args->density, "Density, kg/m^3 (default: the replay's 4000, mass scaling)")
-      ->check(twin::cli::positiveNumber());
-  check->add_option("--rate-mm-s", args->rate_mm_s, "Closing speed, mm/s (default 10; the replay's squeezes close at 20)")->check(twin::cli::positiveNumber());
+      ->check(twin::cli::numberIn(1, 2e4, "kg/m^3"));
+  check->add_option("--rate-mm-s", args->rate_mm_s, "Closing speed, mm/s (default 10; the replay's squeezes close at 20)")
+      ->check(twin::cli::numberIn(0.1, 1000, "mm/s"));
   check->callback([args] { guarded([&] { runSqueezeCheck(*args); }); });
 }
 

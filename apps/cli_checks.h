@@ -1,38 +1,38 @@
 #pragma once
 // Checks for command-line options, with messages that say what was expected. CLI11's own
-// PositiveNumber and NonNegativeNumber are ranges up to DBL_MAX, which they print in full.
+// PositiveNumber and NonNegativeNumber are ranges up to DBL_MAX, which they print in full, and its
+// Range lets NaN through (every comparison with it is false).
 #include <CLI/CLI.hpp>
 
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
 namespace twin::cli {
 
-/// A finite number > 0.
-inline CLI::Validator positiveNumber() {
+/// A finite number in [lo, hi], `unit` printed after the bounds. For physical options, whose
+/// plausible range is narrower than "positive": a modulus of 1e308 Pa or a density of 1e-308 kg/m^3
+/// passes a positivity check and then overflows the soft body's forces inside Bullet (a segfault
+/// in its collision detection, found by fuzzing the command line), and a closing speed of
+/// 1e-308 mm/s is a simulation that never ends.
+inline CLI::Validator numberIn(double lo, double hi, const std::string& unit) {
+  auto bound = [](double v) {
+    char s[32];
+    std::snprintf(s, sizeof s, "%g", v);
+    return std::string(s);
+  };
+  const std::string range = "[" + bound(lo) + ", " + bound(hi) + "]" + (unit.empty() ? "" : " " + unit);
   return CLI::Validator(
-      [](std::string& text) -> std::string {
+      [lo, hi, range](std::string& text) -> std::string {
         double v = 0;
-        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || !(v > 0))
-          return "expected a positive number, got '" + text + "'";
+        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || !(v >= lo && v <= hi))
+          return "expected a number in " + range + ", got '" + text + "'";
         return {};
       },
-      "POSITIVE");
-}
-
-/// A finite number >= 0.
-inline CLI::Validator nonNegativeNumber() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        double v = 0;
-        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || !(v >= 0))
-          return "expected a number >= 0, got '" + text + "'";
-        return {};
-      },
-      "NONNEGATIVE");
+      "NUMBER in " + range);
 }
 
 /// A whole number in [lo, hi], written in decimal digits, or an error that says what was expected

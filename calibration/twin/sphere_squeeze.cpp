@@ -106,14 +106,22 @@ SphereSqueezeResult runSphereSqueeze(const SphereSqueezeSpec& spec) {
     if (t > t_end + 1e-12) break;
     plate.setTarget(std::min(q_end, rate * t));
     world.step();
-    if (!body.allFinite()) {
+    // The body's nodes, and the plate and the contact forces: an overflowing contact (a mass near
+    // the double range) turns the plate NaN while the nodes stay finite.
+    if (!body.allFinite() || !std::isfinite(plate.position())) {
       out.finite = false;
+      out.nonfinite_t_s = t;
       break;
     }
     const std::vector<NodeContact> contacts = world.nodeContacts();
     const GroundTruthSample gt = observer.sample(t, contacts, false);
     const double pad_N = -gt.finger[0].force_W.z();
     const double fixed_N = half ? totalContactForce(contacts, ground).z() : gt.finger[1].force_W.z();
+    if (!std::isfinite(pad_N) || !std::isfinite(fixed_N)) {
+      out.finite = false;
+      out.nonfinite_t_s = t;
+      break;
+    }
     const double peak = std::max(gt.finger[0].peak_pressure_kPa, gt.finger[1].peak_pressure_kPa);
     const double closure_m = closure_per_travel * plate.position() - spec.approach_m;
     window.add(closure_m, closure_per_travel * (rest_extent_m - nodeExtentZ(body)), pad_N, fixed_N, plate.pushForce(), peak);

@@ -71,7 +71,8 @@ struct SphereSqueezeResult {
   double rupture_closure_mm = 0;
   double rupture_peak_pressure_kPa = 0;
   double rupture_t_s = 0;
-  bool finite = true;               ///< false if the body went NaN (the run stops there)
+  bool finite = true;               ///< false if the body, the plate or a pad force went non-finite (the run stops there)
+  double nonfinite_t_s = 0;         ///< when it did
   int nodes = 0;
   int substeps = 1;
   double wall_s = 0;

@@ -1,7 +1,8 @@
 // User input to `twin calibrate` found wrong by a new-user audit: an unknown fruit in trials.csv,
 // --until-force values that are not finite or are given twice, a leave-one-out that predicts
 // nothing (printed as empty fields, not as a perfect 0), data paths that are missing or plain files,
-// predict beyond the model's last node, and squeeze-check closures the geometry cannot take.
+// predict beyond the model's last node, squeeze-check closures the geometry cannot take, and (from
+// fuzzing the command line) numbers that pass "positive" but are no plausible value of their option.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -67,9 +68,11 @@ TEST_F(RealData, UntilForceMustBeFiniteAndGivenOncePerFruit) {
   RunResult r = run("calibrate loo --data " + data_root() + " --until-force kiwi=1e999");
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find("--until-force"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("finite"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[0.01, 10000] N"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("1e999"), std::string::npos) << r.out;
   r = run("calibrate loo --data " + data_root() + " --until-force kiwi=inf");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  r = run("calibrate loo --data " + data_root() + " --until-force kiwi=1e308");  // finite, not a force
   EXPECT_EQ(r.exit_code, 2) << r.out;
   r = run("calibrate loo --data " + data_root() + " --until-force kiwi=1,kiwi=2");
   EXPECT_EQ(r.exit_code, 2) << r.out;
@@ -124,4 +127,27 @@ TEST(SqueezeCheckCli, TheHeaderNamesTheClosingRateAndTheDensity) {
   r = run("calibrate squeeze-check --closure-mm 0.6 --rate-mm-s 20 --density 1000", 300);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(lineStartingWith(r.out, "# R ").find("density 1000 kg/m^3, closing at 20 mm/s"), std::string::npos) << r.out;
+}
+
+// Each of these passed the old "positive number" (or CLI11 Range) checks and then crashed in
+// Bullet (NaN Poisson ratio, 1e308 Pa, 1e-308 kg/m^3: segfaults), ran for ever (1e-308 mm/s; fit
+// nodes 1e-308 N apart) or failed an internal invariant (a 1e20 mm radius). Now each is an input
+// error naming the option and its range, before anything is simulated.
+TEST(SqueezeCheckCli, ImplausibleNumbersAreRefusedWithTheirOptionsRange) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"calibrate squeeze-check --poisson nan", "--poisson: expected a number in [0, 0.49]"},
+      {"calibrate squeeze-check --modulus-Pa 1e308", "--modulus-Pa: expected a number in [100, 1e+10] Pa"},
+      {"calibrate squeeze-check --density 1e-308", "--density: expected a number in [1, 20000] kg/m^3"},
+      {"calibrate squeeze-check --rate-mm-s 1e-308", "--rate-mm-s: expected a number in [0.1, 1000] mm/s"},
+      {"calibrate squeeze-check --radius-mm 1e20", "--radius-mm: expected a number in [1, 250] mm"},
+      {"calibrate squeeze-check --cells 100000", "--cells: expected an even integer in [4, 32]"},
+      {"calibrate squeeze-check --polar-grading 1e-308", "--polar-grading: expected a number in [0.05, 1]"},
+      {"calibrate fit --no-twin-mapping --out m.yaml --node-step 1e-308", "--node-step: expected a number in [0.05, 50] N"},
+      {"calibrate bench --repeat 2.5", "--repeat: expected an integer in [1, 1000], got '2.5'"},
+  };
+  for (const auto& [args, message] : cases) {
+    const RunResult r = run(args, 60);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
+  }
 }
