@@ -56,6 +56,15 @@ SoftBody::SoftBody(btDeformableMultiBodyDynamicsWorld& world, const TetMesh& res
     : rest_mesh_O_(rest_mesh_O), material_(material), X_WO0_(X_WO), world_(world) {
   const int n = static_cast<int>(rest_mesh_O.nodes.size());
   TWIN_DEMAND(n >= 4 && !rest_mesh_O.tets.empty(), "soft body needs a tetrahedral mesh");
+  // The readers check their files' ranges; this catches a caller that did not. A NaN modulus or an
+  // overflowing mass does not fail here but inside Bullet's collision detection, as a segfault.
+  const SoftMaterial& m = material;
+  TWIN_DEMAND(std::isfinite(m.youngs_modulus_Pa) && m.youngs_modulus_Pa > 0 && m.youngs_modulus_Pa <= 1e12 &&
+                  m.poisson_ratio >= 0 && m.poisson_ratio < 0.5 && std::isfinite(m.density_kg_m3) &&
+                  m.density_kg_m3 > 0 && m.density_kg_m3 <= 1e5 && std::isfinite(m.damping_s) && m.damping_s >= 0 &&
+                  std::isfinite(m.friction) && m.friction >= 0,
+              "soft-body material out of range (E " + numberForMessage(m.youngs_modulus_Pa) + " Pa, nu " +
+                  numberForMessage(m.poisson_ratio) + ", density " + numberForMessage(m.density_kg_m3) + " kg/m^3)");
   std::vector<btVector3> x_W(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) x_W[static_cast<std::size_t>(i)] = toBt(X_WO * rest_mesh_O.nodes[static_cast<std::size_t>(i)]);
   body_ = new btSoftBody(&world.getWorldInfo(), n, x_W.data(), nullptr);

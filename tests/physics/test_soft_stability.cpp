@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string>
 
+#include "core/error.h"
 #include "sim/physics_world.h"
 #include "sim/prismatic_probe.h"
 #include "sim/soft_body.h"
@@ -131,4 +133,36 @@ TEST(SoftStability, SameSetupGivesBitIdenticalStates) {
   const auto b = runOnce();
   ASSERT_EQ(a.size(), b.size());
   EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(double)));
+}
+
+// A material no reader would pass (the scenario and catalog check their ranges) is refused when the
+// body is made. Let through, a NaN Poisson ratio or a mass near the double range crashed inside
+// Bullet's collision detection at the first step (found by fuzzing `twin calibrate squeeze-check`).
+TEST(SoftStability, AMaterialOutsideThePhysicalRangeIsRefusedBeforeBulletSeesIt) {
+  const TetMesh cube = makeBox({0.04, 0.04, 0.04}, Eigen::Vector3i(2, 2, 2));
+  auto refused = [&](SoftMaterial m) {
+    PhysicsWorld world(PhysicsSettings{});
+    try {
+      world.addSoftBody(cube, m, at(0, 0, 0.03));
+    } catch (const InvariantError& e) {
+      return std::string(e.what()).find("material out of range") != std::string::npos;
+    }
+    return false;
+  };
+  EXPECT_FALSE(refused(SoftMaterial{}));
+  SoftMaterial m;
+  m.poisson_ratio = std::nan("");
+  EXPECT_TRUE(refused(m));
+  m = SoftMaterial{};
+  m.poisson_ratio = 0.5;  // incompressible: Lame's lambda is infinite
+  EXPECT_TRUE(refused(m));
+  m = SoftMaterial{};
+  m.density_kg_m3 = 1e308;
+  EXPECT_TRUE(refused(m));
+  m = SoftMaterial{};
+  m.youngs_modulus_Pa = 0;
+  EXPECT_TRUE(refused(m));
+  m = SoftMaterial{};
+  m.damping_s = -1e-3;
+  EXPECT_TRUE(refused(m));
 }
