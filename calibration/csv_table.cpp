@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -56,6 +57,9 @@ const std::vector<double>& NumericTable::column(const std::string& name) const {
 }
 
 std::string readWholeFile(const std::string& path) {
+  // An ifstream opens a folder and reads nothing from it, which read as "file is empty".
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a folder; expected a trial or data file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open file (does it exist and is it readable?)");
   std::ostringstream ss;

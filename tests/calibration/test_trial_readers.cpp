@@ -1,6 +1,6 @@
 // Readers of every trial-log format: good files parse; malformed ones (missing column,
 // non-numeric cell, empty file, ragged row, bad metadata) fail with messages that name the file,
-// the line/column and what was expected.
+// the line/column and what was expected; a folder in a file's place is called a folder.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -76,6 +76,17 @@ TEST(FruitTrialReader, NonNumericCellNamesLineColumnAndText) {
   EXPECT_NE(m.find("field 'force_N'"), std::string::npos) << m;
   EXPECT_NE(m.find("line 3, column 2"), std::string::npos) << m;
   EXPECT_NE(m.find("expected a finite number, found 'abc'"), std::string::npos) << m;
+}
+
+// A folder given where a trial file belongs opens as a stream that reads nothing: it must be
+// called a folder, not "file is empty".
+TEST(TrialFiles, AFolderIsCalledAFolder) {
+  TempDir d;
+  d.write("sub/x.csv", "");
+  const std::string folder = d.path() + "/sub";
+  const std::string m = errorOf([&] { cal::readAnyTrialFile(folder, "kiwi"); });
+  EXPECT_NE(m.find(folder), std::string::npos) << m;
+  EXPECT_NE(m.find("is a folder"), std::string::npos) << m;
 }
 
 TEST(FruitTrialReader, EmptyFileAndHeaderOnly) {
