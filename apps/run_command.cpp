@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iostream>
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "apps/cli_checks.h"
@@ -22,6 +23,9 @@
 
 namespace twin {
 namespace {
+
+constexpr double kMinDuration_s = 0.002;  // --max-duration: one control cycle
+constexpr double kMaxDuration_s = 3600;
 
 struct RunOptions {
   std::string scenario;
@@ -80,9 +84,12 @@ int run(const RunOptions& o) {
                          "unknown grasp method '" + o.method + "'; expected one of " + methodNames() + " (or with '-' for '_')");
       }
 #endif
-      if (!(o.max_duration_s > 0))
+      // At least one 2 ms control cycle, at most an hour of simulated time: beyond it the limit's
+      // microseconds overflow (inf and 1e308 ended the trial before its first step).
+      if (!(o.max_duration_s >= kMinDuration_s && o.max_duration_s <= kMaxDuration_s))
         throw InputError("command line", "--max-duration",
-                         "expected a positive number of seconds, got " + std::to_string(o.max_duration_s));
+                         "expected seconds in [" + numberForMessage(kMinDuration_s) + ", " + numberForMessage(kMaxDuration_s) +
+                             "], got " + numberForMessage(o.max_duration_s));
     }
     const Scenario scenario = loadScenario(o.scenario);
 #ifdef TWIN_HAVE_SENSORS
@@ -143,7 +150,8 @@ int run(const RunOptions& o) {
     writeAtomically(dir / "summary.json", s.toJson());
     std::cerr << "twin run: success=" << (s.success ? "true" : "false") << (s.sim_failure ? " SIMULATION FAILURE" : "")
               << (s.failure_reason.empty() ? "" : " (" + s.failure_reason + ")") << ", lift " << s.lift_height_m
-              << " m, slip " << s.slip_m * 1e3 << " mm, real-time factor " << s.real_time_factor << "; wrote "
+              << " m, slip " << (std::isnan(s.slip_m) ? std::string("not measured") : numberForMessage(s.slip_m * 1e3) + " mm")
+              << ", real-time factor " << s.real_time_factor << "; wrote "
               << (dir / "summary.json").string() << " and trace.csv" << std::endl;
     return s.sim_failure ? 3 : 0;
   } catch (const InputError& e) {
@@ -170,6 +178,9 @@ void addRunCommand(CLI::App& app) {
   CLI::Option* method = cmd->add_option("--method", opts->method,
                   "Run a grasp controller in closed loop through the emulated sensors instead of the scripted "
                   "grasp: full | no-tactile | no-semantic | impedance | vision-only")
+      ->check(CLI::Validator(  // an empty name would silently mean the scripted grasp
+          [](std::string& m) { return m.empty() ? std::string("expected a method name, got an empty one") : std::string(); },
+          "METHOD"))
       ->transform([](std::string m) {
         std::replace(m.begin(), m.end(), '-', '_');
         return m;

@@ -248,10 +248,14 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   sum.real_time_factor = sum.wall_time_s > 0 ? sum.sim_time_s / sum.wall_time_s : 0;
   outcome.finish(scenario.grasp, scene.resolvedObject(), sum);
-  if (!sum.sim_failure && !controller->finished())
-    sum.failure_reason = "controller did not finish within " + formatSeconds(options.max_duration_s) + " s (in " +
-                         sum.final_state + "); " + sum.failure_reason;
+  noteTimeLimit(sum, controller->finished(), options.max_duration_s);
   return sum;
+}
+
+void noteTimeLimit(EpisodeSummary& sum, bool controller_finished, double max_duration_s) {
+  if (sum.sim_failure || sum.success || controller_finished) return;
+  sum.failure_reason = "controller did not finish within " + formatSeconds(max_duration_s) + " s (in " + sum.final_state +
+                       ")" + (sum.failure_reason.empty() ? "" : "; " + sum.failure_reason);
 }
 
 }  // namespace twin

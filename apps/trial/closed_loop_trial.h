@@ -39,4 +39,10 @@ ControllerConfig closedLoopControllerConfig(const SensorTiming& timing,
 EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOptions& options, std::ostream& trace,
                                     std::ostream* progress = nullptr);
 
+/// States in sum.failure_reason that the time limit ended a trial whose controller had not
+/// finished, before the outcome's own reason. Not for a simulation failure (its reason says what
+/// broke) nor for a success: a trial that held the object through the hold succeeded even if the
+/// limit caught the controller while placing it (sum.final_state says where it stopped).
+void noteTimeLimit(EpisodeSummary& sum, bool controller_finished, double max_duration_s);
+
 }  // namespace twin

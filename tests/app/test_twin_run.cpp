@@ -157,6 +157,14 @@ TEST(TwinRun, BadOptionsAreErrorsBeforeAnythingIsWritten) {
   EXPECT_NE(out.find("no_tactile"), std::string::npos) << out;  // the valid names are listed
   EXPECT_EQ(runTwin("run " + scenario + " --out " + out_dir + " --method full --max-duration -5", &out), 2);
   EXPECT_NE(out.find("'--max-duration'"), std::string::npos) << out;
+  // Positive but no duration: the limit's microseconds overflowed and the trial ended before its
+  // first step, reported as a controller that "did not finish within inf s".
+  for (const char* limit : {"inf", "1e308", "1e-308"}) {
+    EXPECT_EQ(runTwin("run " + scenario + " --out " + out_dir + " --method full --max-duration " + limit, &out), 2) << limit;
+    EXPECT_NE(out.find("expected seconds in [0.002, 3600]"), std::string::npos) << out;
+  }
+  EXPECT_EQ(runTwin("run " + scenario + " --out " + out_dir + " --method ''", &out), 2);  // not the scripted grasp
+  EXPECT_NE(out.find("expected a method name"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(dir / "o"));
   fs::remove_all(dir);
 }
