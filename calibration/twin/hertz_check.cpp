@@ -1,5 +1,6 @@
 #include "calibration/twin/hertz_check.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -12,6 +13,12 @@ namespace {
 
 SqueezeGeometry geometryOf(const SphereSqueezeSpec& s) {
   return {s.mesh.radius_m * 1e3, s.material.poisson_ratio, "squeeze-check"};
+}
+
+double peakPadForce_N(const SphereSqueezeResult& squeeze) {
+  double peak = 0;
+  for (const SqueezeSample& s : squeeze.samples) peak = std::max(peak, s.pad_force_N);
+  return peak;
 }
 
 }  // namespace
@@ -68,6 +75,14 @@ std::string formatHertzCheck(const HertzCheck& c, const SphereSqueezeSpec& spec,
                   s.pad_force_N, s.fixed_pad_force_N, fh, fh > 0 ? s.pad_force_N / fh : 0.0, s.peak_pressure_kPa,
                   hertzPeakPressure_Pa(s.pad_force_N, spec.material.youngs_modulus_Pa, g) * 1e-3);
     out += buf;
+  }
+  if (!c.fixed_exponent.ok) {
+    // No fit is not a fit of zero: say why instead of printing k 0 and E_fit / E = 0.
+    std::snprintf(buf, sizeof buf,
+                  "# production Hertz fit: none (%d samples of the loading curve above 0.02 N, the force where a "
+                  "trial's curve starts; peak pad force %.4f N)\n",
+                  c.fixed_exponent.samples, peakPadForce_N(c.squeeze));
+    return out + buf;
   }
   std::snprintf(buf, sizeof buf,
                 "# production Hertz fit (n = 1.5, d_pre free): k %.4f N/mm^1.5 (analytic %.4f), E_fit / E = %.4f, "

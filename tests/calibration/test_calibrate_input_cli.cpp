@@ -151,3 +151,12 @@ TEST(SqueezeCheckCli, ImplausibleNumbersAreRefusedWithTheirOptionsRange) {
     EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
   }
 }
+
+// A sphere too soft to reach 0.02 N, where a trial's loading curve starts, has no Hertz fit: the
+// summary says so instead of printing a fitted k of 0 and E_fit / E = 0.
+TEST(SqueezeCheckCli, NoLoadingCurveMeansNoFitNotAFitOfZero) {
+  const RunResult r = run("calibrate squeeze-check --modulus-Pa 100", 300);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("# production Hertz fit: none (0 samples"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("E_fit / E = 0.0000"), std::string::npos) << r.out;
+}
