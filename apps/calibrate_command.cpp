@@ -296,7 +296,9 @@ void addCalibrateCommand(CLI::App& app) {
                 "Skip the twin mapping (one Bullet squeeze per category): the overlay's twin values are then null "
                 "and the twin refuses to load it");
   fit->add_option("--trials", args->extra_trials, "Extra labelled trials (twin-trial-v1 or rig-export-v1 files)");
-  fit->add_option("--node-step", args->node_step_N, "Spacing of the until-force nodes, N")->check(twin::cli::numberIn(0.05, 50, "N"));
+  fit->add_option("--node-step", args->node_step_N, "Spacing of the until-force nodes, N")
+      ->check(twin::cli::numberIn(0.05, 50, "N"))
+      ->capture_default_str();
   fit->callback([args] { guarded([&] { runFit(*args); }); });
 
   CLI::App* predict = cal_cmd->add_subcommand(
@@ -326,7 +328,9 @@ void addCalibrateCommand(CLI::App& app) {
 
   CLI::App* bench = cal_cmd->add_subcommand("bench", "Time loading and fitting all trials (target: fit < 5 s)");
   bench->add_option("--data", args->data_dir, data_help);
-  bench->add_option("--repeat", args->repeat, "Number of timed fits")->check(twin::cli::integerIn(1, 1000, "an integer in [1, 1000]"));
+  bench->add_option("--repeat", args->repeat, "Number of timed fits")
+      ->check(twin::cli::integerIn(1, 1000, "an integer in [1, 1000]"))
+      ->capture_default_str();
   bench->callback([args] { guarded([&] { runBench(*args); }); });
 
   CLI::App* replay = cal_cmd->add_subcommand(
@@ -349,24 +353,29 @@ void addCalibrateCommand(CLI::App& app) {
                        "where the replay closes at 20 mm/s)");
   // Ranges: the scenario's for the material (docs/scenario.md), a few millimetres to a melon for
   // the radius, and mesh and speed limits inside which one squeeze ends within minutes.
-  check->add_option("--radius-mm", args->radius_mm, "Sphere radius, mm")->check(twin::cli::numberIn(1, 250, "mm"));
-  check->add_option("--modulus-Pa", args->youngs_Pa, "Young's modulus, Pa")->check(twin::cli::numberIn(1e2, 1e10, "Pa"));
-  check->add_option("--poisson", args->poisson, "Poisson ratio")->check(twin::cli::numberIn(0, 0.49, ""));
+  check->add_option("--radius-mm", args->radius_mm, "Sphere radius, mm")
+      ->check(twin::cli::numberIn(1, 250, "mm"))->capture_default_str();
+  check->add_option("--modulus-Pa", args->youngs_Pa, "Young's modulus, Pa")
+      ->check(twin::cli::numberIn(1e2, 1e10, "Pa"))->capture_default_str();
+  check->add_option("--poisson", args->poisson, "Poisson ratio")
+      ->check(twin::cli::numberIn(0, 0.49, ""))->capture_default_str();
   check->add_option("--closure-mm", args->closure_mm,
                     "Closure at the end of the ramp (both contacts), mm; at most 20 % of the diameter")
-      ->check(twin::cli::numberIn(0.01, 100, "mm"));
+      ->check(twin::cli::numberIn(0.01, 100, "mm"))->capture_default_str();
   check->add_option("--cells", args->cells, "Cells across the underlying cube-sphere (even)")
-      ->check(twin::cli::integerIn(4, 32, "an even integer in [4, 32]"));
+      ->check(twin::cli::integerIn(4, 32, "an even integer in [4, 32]"))->capture_default_str();
   check->add_option("--polar-grading", args->polar_grading, "Surface spacing at the poles relative to uniform")
-      ->check(twin::cli::numberIn(0.05, 1, ""));
+      ->check(twin::cli::numberIn(0.05, 1, ""))->capture_default_str();
   check->add_option("--depth-grading", args->depth_grading, "Thinning of the surface layer at the poles")
-      ->check(twin::cli::numberIn(0, 0.95, ""));
+      ->check(twin::cli::numberIn(0, 0.95, ""))->capture_default_str();
   check->add_flag("--full", args->full_sphere, "Simulate the full sphere instead of the hemisphere on its mirror plane");
-  check->add_option("--pad-friction", args->pad_friction, "Pad friction coefficient")->check(twin::cli::numberIn(0, 5, ""));
+  check->add_option("--pad-friction", args->pad_friction, "Pad friction coefficient")
+      ->check(twin::cli::numberIn(0, 5, ""))->capture_default_str();
   check->add_option("--density", args->density, "Density, kg/m^3 (default: the replay's 4000, mass scaling)")
-      ->check(twin::cli::numberIn(1, 2e4, "kg/m^3"));
+      ->check(twin::cli::numberIn(1, 2e4, "kg/m^3"));  // no default shown: 0 stands for the set-up's 4000
   check->add_option("--rate-mm-s", args->rate_mm_s, "Closing speed, mm/s (default 10; the replay's squeezes close at 20)")
-      ->check(twin::cli::numberIn(0.1, 1000, "mm/s"));
+      ->check(twin::cli::numberIn(0.1, 1000, "mm/s"))
+      ->capture_default_str();
   check->callback([args] { guarded([&] { runSqueezeCheck(*args); }); });
 }
 

@@ -186,8 +186,8 @@ void addRunCommand(CLI::App& app) {
         return m;
       });
   cmd->add_option("--max-duration", opts->max_duration_s,
-                  "End a closed-loop trial here (s) if the controller has not finished (with --method; the scripted "
-                  "grasp's length is its phases')")
+                  "End a closed-loop trial here (s, in [0.002, 3600]) if the controller has not finished (with "
+                  "--method; the scripted grasp's length is its phases')")
       ->capture_default_str()
       ->needs(method);
   cmd->add_option("--dump", opts->dump_dir,
