@@ -1,5 +1,6 @@
 #include "sim/ground_truth_observer.h"
 
+#include <BulletCollision/CollisionDispatch/btCollisionObject.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <algorithm>
@@ -128,6 +129,19 @@ std::string GroundTruthObserver::blowUpReason() const {
   for (int i = 0; i < object_.nodeCount(); ++i) {
     const Eigen::Vector3d p = object_.nodePosition(i);
     if ((p - start).norm() > 2.0 || p.z() < -0.05) return "node " + std::to_string(i) + " escaped the workspace";
+  }
+  // The pads ride at the ends of the arm's and the fingers' chains, so a NaN anywhere in the
+  // robot's state reaches their poses. The object can stay finite meanwhile: a controller's
+  // infinite gain once turned the arm NaN at 0.48 s and the trial ran on for 10 s as a failure to
+  // reach the hold, not as the blow-up it was.
+  for (const btCollisionObject* pad : pads_) {
+    if (pad == nullptr) continue;
+    const btTransform& X = pad->getWorldTransform();
+    bool finite = std::isfinite(X.getOrigin().x()) && std::isfinite(X.getOrigin().y()) && std::isfinite(X.getOrigin().z());
+    for (int r = 0; r < 3; ++r)
+      finite = finite && std::isfinite(X.getBasis()[r].x()) && std::isfinite(X.getBasis()[r].y()) &&
+               std::isfinite(X.getBasis()[r].z());
+    if (!finite) return "non-finite pad pose (the robot's state went NaN)";
   }
   return "";
 }

@@ -50,7 +50,8 @@ class GroundTruthObserver {
                       const btCollisionObject* table);
   /// Takes a sample from the world's last step; `strain` adds the per-tet strain pass (costlier).
   GroundTruthSample sample(double t_s, const std::vector<NodeContact>& contacts, bool strain) const;
-  /// Checks the body for a blow-up; returns an empty string when healthy, else the reason.
+  /// Checks the body (NaN, runaway energy, escaped nodes) and the pads' poses (NaN: the robot blew
+  /// up) for a blow-up; returns an empty string when healthy, else the reason.
   std::string blowUpReason() const;
 
  private:

@@ -10,6 +10,7 @@
 #include "controller/adaptive_grasp_controller.h"
 #include "controller/controller_factory.h"
 #include "core/control_interface.h"
+#include "core/error.h"
 #include "sensors/delay_line.h"
 #include "sensors/rig/sensor_rig.h"
 #include "sensors/rig/sensor_rig_config.h"
@@ -160,6 +161,14 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
       sink.clear();
     }
     command_line.popDue(t, [&](ControlCommand&& c, TimeUs) { active = c; });
+    // A NaN or infinite torque (from a controller's infinite gain, say) stays NaN through the
+    // effort clamp and blows the arm up a step later: the same simulation failure, reported one
+    // step earlier with its cause instead of as the NaN pose it leads to.
+    if (const std::string bad = nonFiniteCommand(active); !bad.empty()) {
+      sum.sim_failure = true;
+      sum.failure_reason = "simulation failure at t = " + formatSeconds(toSeconds(t)) + " s: the controller commanded " + bad;
+      break;
+    }
     for (int i = 0; i < 6; ++i) tau[i] = active.tau_Nm[i];
     tau = robot.applyArmTorques(tau);
     switch (active.gripper.mode) {
@@ -250,6 +259,15 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
   outcome.finish(scenario.grasp, scene.resolvedObject(), sum);
   noteTimeLimit(sum, controller->finished(), options.max_duration_s);
   return sum;
+}
+
+std::string nonFiniteCommand(const ControlCommand& c) {
+  for (std::size_t i = 0; i < c.tau_Nm.size(); ++i)
+    if (!std::isfinite(c.tau_Nm[i]))
+      return "a non-finite torque on joint " + std::to_string(i + 1) + " (" + numberForMessage(c.tau_Nm[i]) + " N m)";
+  if (!std::isfinite(c.gripper.force_N) || !std::isfinite(c.gripper.max_speed_m_s))
+    return "a non-finite grip force or closing speed";
+  return "";
 }
 
 void noteTimeLimit(EpisodeSummary& sum, bool controller_finished, double max_duration_s) {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "controller/controller_config.h"
+#include "core/control_interface.h"
 #include "core/config.h"
 #include "sensors/sensor_timing.h"
 #include "sim/episode.h"
@@ -38,6 +39,11 @@ ControllerConfig closedLoopControllerConfig(const SensorTiming& timing,
 /// each is NaN (null in summary.json) when the trial ended before its window.
 EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOptions& options, std::ostream& trace,
                                     std::ostream* progress = nullptr);
+
+/// What in a controller's command is not a finite number ("" if all is): the arm's torques, the
+/// grip force and the closing speed. The runner ends a trial on such a command as a simulation
+/// failure, with this as its cause.
+std::string nonFiniteCommand(const ControlCommand& command);
 
 /// States in sum.failure_reason that the time limit ended a trial whose controller had not
 /// finished, before the outcome's own reason. Not for a simulation failure (its reason says what

@@ -1,8 +1,12 @@
-// What a closed-loop summary says when the time limit ends a trial (noteTimeLimit): the limit is
+// How a closed-loop trial's end is reported. noteTimeLimit: the limit is
 // named before the outcome's reason for a failure, and a success keeps an empty failure_reason
 // even when the limit caught the controller while placing (it printed "success=true (controller
-// did not finish within 16 s (in place); )" before).
+// did not finish within 16 s (in place); )" before). nonFiniteCommand: the commands the runner
+// refuses.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
 
 #include "apps/trial/closed_loop_trial.h"
 
@@ -38,4 +42,16 @@ TEST(TimeLimitNote, ASuccessAFinishedControllerAndASimulationFailureAreLeftAsThe
   s.sim_failure = true;
   noteTimeLimit(s, false, 25);
   EXPECT_EQ(s.failure_reason, "node 29 escaped the workspace");
+}
+
+// The runner's check on each command it passes to the robot (a NaN torque stays NaN through the
+// effort clamp and blows the arm up a step later).
+TEST(NonFiniteCommand, NamesTheJointOrTheGripperAndPassesFiniteCommands) {
+  ControlCommand c;
+  EXPECT_EQ(nonFiniteCommand(c), "");
+  c.tau_Nm[1] = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(nonFiniteCommand(c), "a non-finite torque on joint 2 (inf N m)");
+  c.tau_Nm[1] = 1e300;  // finite: the effort clamp takes it
+  c.gripper.force_N = std::nan("");
+  EXPECT_EQ(nonFiniteCommand(c), "a non-finite grip force or closing speed");
 }
