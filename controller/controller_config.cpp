@@ -1,5 +1,7 @@
 #include "controller/controller_config.h"
 
+#include <cmath>
+
 namespace twin {
 
 ControllerConfig loadControllerConfig(const ConfigNode& n) {
@@ -20,14 +22,21 @@ ControllerConfig loadControllerConfig(const ConfigNode& n) {
   c.approach_speed_m_s = n.numberIn("approach_speed_m_s", c.approach_speed_m_s, 0.005, 0.5);
   c.lift_speed_m_s = n.numberIn("lift_speed_m_s", c.lift_speed_m_s, 0.005, 0.5);
   c.lift_margin_m = n.numberIn("lift_margin_m", c.lift_margin_m, 0.0, 0.1);
+  // Finite is not enough for these two (a fuzz of the section): a stiffness of 1e308 made the
+  // impedance law's torques infinite, and a 1e308 m offset was taken as a transport target.
   if (n.has("transport_offset_m")) {
     const auto v = n.vector("transport_offset_m", 3);
+    for (int i = 0; i < 3; ++i)
+      if (!(std::abs(v[i]) <= 1.0)) n.fail("transport_offset_m", "expected each component in [-1, 1] m (the arm reaches 0.85 m)");
     c.transport_offset_m = Eigen::Vector3d(v[0], v[1], v[2]);
   }
   if (n.has("stiffness_free")) {
     const auto v = n.vector("stiffness_free", 6);  // [rx, ry, rz (N m/rad), x, y, z (N/m)]
     for (int i = 0; i < 6; ++i) {
-      if (!(v[i] >= 0)) n.fail("stiffness_free", "expected non-negative stiffnesses");
+      const double hi = i < 3 ? 1e3 : 1e4;
+      if (!(v[i] >= 0 && v[i] <= hi))
+        n.fail("stiffness_free", "expected rx, ry, rz in [0, 1000] N m/rad and x, y, z in [0, 1e4] N/m (default 20, 20, 11, "
+                                 "400, 400, 300)");
       c.free_space_gains.K(i) = v[i];
     }
   }

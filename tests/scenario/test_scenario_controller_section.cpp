@@ -70,3 +70,17 @@ TEST(ScenarioControllerSection, MistakesNameTheFileFieldAndLine) {
   EXPECT_NE(m.find("sensors.timing.fusion.latency_ms"), std::string::npos) << m;
   EXPECT_EQ(errorOf("controller:\n  slip_gain: 0.5\n"), "");
 }
+
+// Finite is not plausible: a free-space stiffness of 1e308 made the impedance torques infinite and
+// the arm NaN, and a transport offset of 1e308 m was taken as a target. Both are bounded now.
+TEST(ScenarioControllerSection, StiffnessAndTransportOffsetHaveBounds) {
+  std::string m = errorOf("controller:\n  stiffness_free: [1.0e308, 20, 11, 400, 400, 300]\n");
+  EXPECT_NE(m.find("controller.stiffness_free"), std::string::npos) << m;
+  EXPECT_NE(m.find("[0, 1000] N m/rad"), std::string::npos) << m;
+  m = errorOf("controller:\n  stiffness_free: [20, 20, 11, 400, 400, 2.0e4]\n");
+  EXPECT_NE(m.find("[0, 1e4] N/m"), std::string::npos) << m;
+  m = errorOf("controller:\n  transport_offset_m: [3.0, 0, 0]\n");
+  EXPECT_NE(m.find("controller.transport_offset_m"), std::string::npos) << m;
+  EXPECT_NE(m.find("[-1, 1] m"), std::string::npos) << m;
+  EXPECT_EQ(errorOf("controller:\n  stiffness_free: [1000, 0, 11, 1.0e4, 400, 0]\n  transport_offset_m: [-1, 0.2, 1]\n"), "");
+}
