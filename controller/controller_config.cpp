@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/error.h"
+
 namespace twin {
 
 ControllerConfig loadControllerConfig(const ConfigNode& n) {
@@ -45,6 +47,11 @@ ControllerConfig loadControllerConfig(const ConfigNode& n) {
   c.hold_safety_factor = n.numberIn("hold_safety_factor", c.hold_safety_factor, 1.0, 10.0);
   c.min_grip_force_N = n.numberIn("min_grip_force_N", c.min_grip_force_N, 0.0, 50.0);
   c.max_grip_force_N = n.numberIn("max_grip_force_N", c.max_grip_force_N, 0.1, 235.0);
+  // The limit wins over the floor in f_d = min(max(..., min), limit): a floor above the limit
+  // would be silently ignored.
+  if (c.min_grip_force_N > c.max_grip_force_N)
+    n.fail("min_grip_force_N", "expected at most max_grip_force_N (" + numberForMessage(c.max_grip_force_N) + " N), found " +
+                                   numberForMessage(c.min_grip_force_N) + " N");
   c.contact_force_N = n.numberIn("contact_force_N", c.contact_force_N, 0.05, 20.0);
   c.grip.integral_gain_per_s = n.numberIn("grip_integral_gain_per_s", c.grip.integral_gain_per_s, 0.0, 100.0);
   c.grip.slip_gain = n.numberIn("slip_gain", c.grip.slip_gain, 0.0, 10.0);

@@ -84,3 +84,10 @@ TEST(ScenarioControllerSection, StiffnessAndTransportOffsetHaveBounds) {
   EXPECT_NE(m.find("[-1, 1] m"), std::string::npos) << m;
   EXPECT_EQ(errorOf("controller:\n  stiffness_free: [1000, 0, 11, 1.0e4, 400, 0]\n  transport_offset_m: [-1, 0.2, 1]\n"), "");
 }
+
+TEST(ScenarioControllerSection, AGripForceFloorAboveTheLimitIsRefused) {
+  const std::string m = errorOf("controller:\n  min_grip_force_N: 30\n  max_grip_force_N: 20\n");
+  EXPECT_NE(m.find("controller.min_grip_force_N"), std::string::npos) << m;
+  EXPECT_NE(m.find("at most max_grip_force_N (20 N), found 30 N"), std::string::npos) << m;
+  EXPECT_EQ(errorOf("controller:\n  min_grip_force_N: 20\n  max_grip_force_N: 20\n"), "");
+}
