@@ -15,17 +15,10 @@
 
 using namespace twin;
 
-namespace {
-Eigen::Isometry3d at(double x, double y, double z) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  return X;
-}
-}  // namespace
-
 TEST(BlowUpDetection, ANonFinitePadPoseIsABlowUpEvenWithAFiniteObject) {
   PhysicsWorld world(PhysicsSettings{});
-  SoftBody& body = world.addSoftBody(makeBox({0.04, 0.04, 0.04}, Eigen::Vector3i(2, 2, 2)), SoftMaterial{}, at(0, 0, 0.03));
+  SoftBody& body = world.addSoftBody(makeBox({0.04, 0.04, 0.04}, Eigen::Vector3i(2, 2, 2)), SoftMaterial{},
+                                     Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.03)));
   btCollisionObject pad_left, pad_right;
   pad_left.getWorldTransform().setIdentity();
   pad_right.getWorldTransform().setIdentity();
