@@ -258,6 +258,7 @@ void runSqueezeCheck(const CalibrateArgs& a) {
   spec.pad_friction = a.pad_friction;
   spec.closure_rate_m_s = a.rate_mm_s * 1e-3;
   if (a.density > 0) spec.material.density_kg_m3 = a.density;
+  spec.progress = &std::cerr;
   const cal::HertzCheck check = cal::checkAgainstHertz(spec);
   std::cout << cal::formatHertzCheck(check, spec);
   if (!check.squeeze.finite) {
@@ -363,7 +364,7 @@ void addCalibrateCommand(CLI::App& app) {
                     "Closure at the end of the ramp (both contacts), mm; at most 20 % of the diameter")
       ->check(twin::cli::numberIn(0.01, 100, "mm"))->capture_default_str();
   check->add_option("--cells", args->cells, "Cells across the underlying cube-sphere (even)")
-      ->check(twin::cli::integerIn(4, 32, "an even integer in [4, 32]"))->capture_default_str();
+      ->check(twin::cli::integerIn(4, 24, "an even integer in [4, 24]"))->capture_default_str();
   check->add_option("--polar-grading", args->polar_grading, "Surface spacing at the poles relative to uniform")
       ->check(twin::cli::numberIn(0.05, 1, ""))->capture_default_str();
   check->add_option("--depth-grading", args->depth_grading, "Thinning of the surface layer at the poles")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include <btBulletDynamicsCommon.h>
 
@@ -101,9 +102,20 @@ SphereSqueezeResult runSphereSqueeze(const SphereSqueezeSpec& spec) {
   const double rate = spec.closure_rate_m_s / closure_per_travel;
   double t_end = q_end / rate + spec.hold_s;
   Window window;
+  int tenths_reported = 0;
   for (long step = 1;; ++step) {
     const double t = step * h;
     if (t > t_end + 1e-12) break;
+    if (spec.progress && t >= (tenths_reported + 1) * 0.1 * t_end) {
+      // Every tenth of the run, once it has taken 5 s: the default squeeze (2 s) stays quiet.
+      ++tenths_reported;
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      if (wall >= 5.0) {
+        char line[120];
+        std::snprintf(line, sizeof line, "  squeeze: %d %% of %.3g s simulated, %.0f s wall\n", 10 * tenths_reported, t_end, wall);
+        *spec.progress << line << std::flush;
+      }
+    }
     plate.setTarget(std::min(q_end, rate * t));
     world.step();
     // The body's nodes, and the plate and the contact forces: an overflowing contact (a mass near

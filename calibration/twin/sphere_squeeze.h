@@ -23,6 +23,7 @@
 // way a gripper reads its encoder. Pad force is the sum of the node contact forces on the plate (what
 // a tactile pad integrates).
 #include <optional>
+#include <ostream>
 #include <vector>
 
 #include "calibration/twin/graded_sphere_mesh.h"
@@ -49,6 +50,9 @@ struct SphereSqueezeSpec {
   std::optional<double> bruise_pressure_kPa;
   double post_rupture_s = 0.05;      ///< keep squeezing this long after rupture, then stop
   PhysicsSettings physics;           ///< gravity is forced to zero; substeps raised to the stable count
+  /// If set, a line at every tenth of the simulated time once the run has taken 5 s: a fine mesh
+  /// or a stiff material runs for minutes (20 cells: 2.4 min on this machine).
+  std::ostream* progress = nullptr;
 };
 
 struct SqueezeSample {

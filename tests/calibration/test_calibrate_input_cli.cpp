@@ -121,6 +121,7 @@ TEST(SqueezeCheckCli, AClosureBeyondTheGeometryIsRefusedAtOnce) {
 TEST(SqueezeCheckCli, TheHeaderNamesTheClosingRateAndTheDensity) {
   RunResult r = run("calibrate squeeze-check --closure-mm 0.6", 300);
   ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(r.out.find("squeeze:"), std::string::npos) << "a squeeze of seconds prints no progress\n" << r.out;
   const std::string header = lineStartingWith(r.out, "# R ");
   EXPECT_NE(header.find("density 4000 kg/m^3"), std::string::npos) << r.out;
   EXPECT_NE(header.find("closing at 10 mm/s"), std::string::npos) << r.out;
@@ -140,7 +141,7 @@ TEST(SqueezeCheckCli, ImplausibleNumbersAreRefusedWithTheirOptionsRange) {
       {"calibrate squeeze-check --density 1e-308", "--density: expected a number in [1, 20000] kg/m^3"},
       {"calibrate squeeze-check --rate-mm-s 1e-308", "--rate-mm-s: expected a number in [0.1, 1000] mm/s"},
       {"calibrate squeeze-check --radius-mm 1e20", "--radius-mm: expected a number in [1, 250] mm"},
-      {"calibrate squeeze-check --cells 100000", "--cells: expected an even integer in [4, 32]"},
+      {"calibrate squeeze-check --cells 100000", "--cells: expected an even integer in [4, 24]"},
       {"calibrate squeeze-check --polar-grading 1e-308", "--polar-grading: expected a number in [0.05, 1]"},
       {"calibrate fit --no-twin-mapping --out m.yaml --node-step 1e-308", "--node-step: expected a number in [0.05, 50] N"},
       {"calibrate bench --repeat 2.5", "--repeat: expected an integer in [1, 1000], got '2.5'"},
