@@ -11,6 +11,9 @@
 #include "core/error.h"
 
 namespace twin {
+namespace {
+constexpr double kMaxVertexCoordinate_m = 100.0;
+}  // namespace
 
 TriangleMesh loadTriangleMesh(const std::string& path, const Eigen::Vector3d& scale) {
   Assimp::Importer importer;
@@ -29,7 +32,14 @@ TriangleMesh loadTriangleMesh(const std::string& path, const Eigen::Vector3d& sc
     const int offset = static_cast<int>(out.vertices_m.size());
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D& p = mesh->mVertices[v];
-      out.vertices_m.emplace_back(scale.x() * p.x, scale.y() * p.y, scale.z() * p.z);
+      const Eigen::Vector3d x(scale.x() * p.x, scale.y() * p.y, scale.z() * p.z);
+      // Assimp reads "nan" and 1e30 as numbers: such a vertex rendered as a corrupt camera image
+      // while the run went on (found by fuzzing the robot's meshes). 100 m bounds the URDF's origins too.
+      if (!x.allFinite() || x.cwiseAbs().maxCoeff() > kMaxVertexCoordinate_m)
+        throw InputError(path, "", "expected vertices with finite coordinates within 100 m, found one at (" +
+                                       numberForMessage(x.x()) + ", " + numberForMessage(x.y()) + ", " +
+                                       numberForMessage(x.z()) + ") m after scaling");
+      out.vertices_m.push_back(x);
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];

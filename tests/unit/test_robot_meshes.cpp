@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <utility>
 #include <sstream>
 
 #include "assets/robots/robot_meshes.h"
+#include "core/error.h"
 #include "sim/mesh_loader.h"
 
 namespace twin {
@@ -31,6 +33,30 @@ TEST(RobotMeshes, ClosedAndOutwardWhenReadWithAssimp) {
     EXPECT_TRUE(isClosedAndConsistent(mesh)) << m.file_name;
     EXPECT_GT(signedVolume(mesh), 0) << m.file_name;
   }
+}
+
+// Assimp reads "nan" and 1e30 as coordinates; such a mesh rendered as a corrupt camera image while
+// the run went on (a fuzz of the robot's meshes). The loader refuses it, naming the file.
+TEST(RobotMeshes, AVertexThatIsNotFiniteOrFarAwayIsRefused) {
+  const std::string path = ::testing::TempDir() + "twin_bad_vertex.obj";
+  const std::pair<const char*, Eigen::Vector3d> cases[] = {
+      {"v nan 0 0\n", Eigen::Vector3d::Ones()},
+      {"v 0 1e30 0\n", Eigen::Vector3d::Ones()},
+      {"v 0 0 0.2\n", Eigen::Vector3d(1, 1, 1000)},  // 200 m once the URDF's scale is applied
+  };
+  for (const auto& [vertex, scale] : cases) {
+    std::ofstream(path) << "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\n" << vertex << "f 1 2 3\nf 1 2 4\n";
+    try {
+      loadTriangleMesh(path, scale);
+      ADD_FAILURE() << "accepted " << vertex;
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(path), std::string::npos) << m;
+      EXPECT_NE(m.find("finite coordinates within 100 m"), std::string::npos) << m;
+    }
+  }
+  std::ofstream(path) << "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nf 1 2 3\n";
+  EXPECT_EQ(loadTriangleMesh(path).triangles.size(), 1u);
 }
 
 TEST(RobotMeshes, PadIsAGelSightSizedRoundedBox) {
