@@ -110,6 +110,10 @@ EpisodeSummary runScriptedEpisode(const Scenario& scenario, std::ostream& trace,
       sum.failure_reason = "simulation failure at t = " + std::to_string(toSeconds(world.time())) + " s: " + bad;
       break;
     }
+    if (observer.fellOffTable()) {  // a failed grasp that ends here: nothing below the table catches it
+      outcome.objectFellOffTable(toSeconds(world.time()));
+      break;
+    }
     const bool trace_due = world.time() % trace_period_us == 0;
     const double now_s = toSeconds(world.time());
     const bool in_hold = now_s > hold_start && now_s <= hold_end;

@@ -53,6 +53,10 @@ class GroundTruthObserver {
   /// Checks the body (NaN, runaway energy, escaped nodes) and the pads' poses (NaN: the robot blew
   /// up) for a blow-up; returns an empty string when healthy, else the reason.
   std::string blowUpReason() const;
+  /// True once the object's centre of mass is below the table's top and outside its footprint:
+  /// it slid or was pushed off the edge and is falling. A physical outcome, not a blow-up (the
+  /// runners end the trial there as a failed grasp); false without a table.
+  bool fellOffTable() const;
 
  private:
   Eigen::Isometry3d fitPose() const;

@@ -1,6 +1,7 @@
 #include "sim/outcome_meter.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 
 #include "sim/damage_model.h"
@@ -73,6 +74,11 @@ void OutcomeMeter::finish(const GraspPlan& plan, const ResolvedObject& object, E
   else if (sum.lift_height_m < need)
     sum.failure_reason = "lifted " + std::to_string(sum.lift_height_m) + " m < " + std::to_string(need) + " m";
   else sum.failure_reason = "slip " + std::to_string(sum.slip_m) + " m >= " + std::to_string(plan.max_slip_m) + " m";
+  if (fell_off_table_s_ >= 0) {
+    char when[64];
+    std::snprintf(when, sizeof when, "; the object fell off the table at t = %.3f s", fell_off_table_s_);
+    sum.failure_reason += when;
+  }
 }
 
 }  // namespace twin

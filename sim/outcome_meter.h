@@ -21,6 +21,9 @@ class OutcomeMeter {
   /// Writes the outcome into `sum`: success needs both pads holding at the end of the hold, a rise
   /// of at least lift_height_m - max_slip_m and slip below max_slip_m.
   void finish(const GraspPlan& plan, const ResolvedObject& object, EpisodeSummary& sum) const;
+  /// The trial ended at t_s because the object fell off the table (GroundTruthObserver::
+  /// fellOffTable): finish() adds it to a failure's reason.
+  void objectFellOffTable(double t_s) { fell_off_table_s_ = t_s; }
 
  private:
   double z0_;
@@ -29,6 +32,7 @@ class OutcomeMeter {
   bool hold_started_ = false, held_at_end_ = false;
   double pressure_sum_ = 0, grip_sum_ = 0;
   int hold_samples_ = 0;
+  double fell_off_table_s_ = -1;  // < 0: it did not
 };
 
 }  // namespace twin

@@ -185,6 +185,10 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
       sum.failure_reason = "simulation failure at t = " + std::to_string(toSeconds(world.time())) + " s: " + bad;
       break;
     }
+    if (observer.fellOffTable()) {  // a failed grasp that ends here: nothing below the table catches it
+      outcome.objectFellOffTable(toSeconds(world.time()));
+      break;
+    }
     const std::string state = controller->stateName();
     const bool in_hold = state == "hold_transport";
     const bool in_contact_window = state == "load" || state == "lift" || in_hold || state == "place";
@@ -257,7 +261,7 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   sum.real_time_factor = sum.wall_time_s > 0 ? sum.sim_time_s / sum.wall_time_s : 0;
   outcome.finish(scenario.grasp, scene.resolvedObject(), sum);
-  noteTimeLimit(sum, controller->finished(), options.max_duration_s);
+  noteTimeLimit(sum, !controller->finished() && world.time() >= end_us, options.max_duration_s);
   return sum;
 }
 
@@ -270,8 +274,8 @@ std::string nonFiniteCommand(const ControlCommand& c) {
   return "";
 }
 
-void noteTimeLimit(EpisodeSummary& sum, bool controller_finished, double max_duration_s) {
-  if (sum.sim_failure || sum.success || controller_finished) return;
+void noteTimeLimit(EpisodeSummary& sum, bool stopped_by_limit, double max_duration_s) {
+  if (sum.sim_failure || sum.success || !stopped_by_limit) return;
   sum.failure_reason = "controller did not finish within " + formatSeconds(max_duration_s) + " s (in " + sum.final_state +
                        ")" + (sum.failure_reason.empty() ? "" : "; " + sum.failure_reason);
 }

@@ -45,10 +45,12 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
 /// failure, with this as its cause.
 std::string nonFiniteCommand(const ControlCommand& command);
 
-/// States in sum.failure_reason that the time limit ended a trial whose controller had not
-/// finished, before the outcome's own reason. Not for a simulation failure (its reason says what
-/// broke) nor for a success: a trial that held the object through the hold succeeded even if the
-/// limit caught the controller while placing it (sum.final_state says where it stopped).
-void noteTimeLimit(EpisodeSummary& sum, bool controller_finished, double max_duration_s);
+/// States in sum.failure_reason, before the outcome's own reason, that the time limit stopped the
+/// trial (`stopped_by_limit`: the controller had not finished when the limit came; a trial that
+/// ended otherwise, e.g. with the object fallen off the table, was not). Not for a simulation
+/// failure (its reason says what broke) nor for a success: a trial that held the object through
+/// the hold succeeded even if the limit caught the controller while placing it (sum.final_state
+/// says where it stopped).
+void noteTimeLimit(EpisodeSummary& sum, bool stopped_by_limit, double max_duration_s);
 
 }  // namespace twin

@@ -1,12 +1,14 @@
-// GroundTruthObserver::blowUpReason, the check behind every "simulation failure" of a trial: a
-// healthy scene passes, and a NaN in a pad's pose is caught: that is how a robot that blew up
-// shows while the object may stay finite (a controller's infinite stiffness once ran 10 s of NaN
-// joint angles as an ordinary failure to reach the hold).
+// GroundTruthObserver::blowUpReason, the check behind every "simulation failure" of a trial, and
+// fellOffTable, which tells a physical fall from a blow-up: a healthy scene passes, a NaN in a
+// pad's pose is caught (that is how a robot that blew up shows while the object may stay finite:
+// a controller's infinite stiffness once ran 10 s of NaN joint angles as an ordinary failure to
+// reach the hold), and an object that fell off the table's edge is a fall, not a blow-up.
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "sim/ground_truth_observer.h"
 #include "sim/physics_world.h"
@@ -29,4 +31,34 @@ TEST(BlowUpDetection, ANonFinitePadPoseIsABlowUpEvenWithAFiniteObject) {
   pad_right.getWorldTransform().setIdentity();
   pad_left.getWorldTransform().getBasis()[2].setZ(std::numeric_limits<double>::infinity());
   EXPECT_EQ(observer.blowUpReason(), "non-finite pad pose (the robot's state went NaN)");
+}
+
+// An object beside the table and below its top slid or was pushed off the edge: a failed grasp,
+// not a blow-up (a frictionless ball pushed off by the closing fingers had been reported as
+// "node 26 escaped the workspace", a simulation failure). A node 5 cm through the table's top is
+// still one.
+TEST(BlowUpDetection, AnObjectOffTheTablesEdgeFellAndOneThroughItsTopEscaped) {
+  auto observe = [](const Eigen::Vector3d& object_at, bool& fell, std::string& blow_up) {
+    PhysicsWorld world(PhysicsSettings{});
+    // The scenes' table: top at z = 0, x in [-0.9, -0.2], y in [-0.5, 0.5].
+    const btCollisionObject* table = world.addStaticBox({0.35, 0.5, 0.02}, Eigen::Isometry3d(Eigen::Translation3d(-0.55, 0, -0.02)), 0.6);
+    SoftBody& body = world.addSoftBody(makeBox({0.04, 0.04, 0.04}, Eigen::Vector3i(2, 2, 2)), SoftMaterial{},
+                                       Eigen::Isometry3d(Eigen::Translation3d(object_at)));
+    GroundTruthObserver observer(body, nullptr, nullptr, table);
+    fell = observer.fellOffTable();
+    blow_up = observer.blowUpReason();
+  };
+  bool fell = true;
+  std::string blow_up = "?";
+  observe({-0.55, 0, 0.03}, fell, blow_up);  // resting on the table
+  EXPECT_FALSE(fell);
+  EXPECT_EQ(blow_up, "");
+  observe({-0.95, 0, -0.2}, fell, blow_up);  // beside its edge, 20 cm down
+  EXPECT_TRUE(fell);
+  EXPECT_EQ(blow_up, "");
+  observe({-0.95, 0, 0.03}, fell, blow_up);  // beside its edge, above the top: not fallen yet
+  EXPECT_FALSE(fell);
+  observe({-0.55, 0, -0.1}, fell, blow_up);  // through the top
+  EXPECT_FALSE(fell);
+  EXPECT_NE(blow_up.find("escaped the workspace"), std::string::npos) << blow_up;
 }

@@ -24,23 +24,23 @@ EpisodeSummary ended(bool success, const std::string& reason, const std::string&
 
 TEST(TimeLimitNote, AFailureNamesTheLimitAndKeepsItsOwnReason) {
   EpisodeSummary s = ended(false, "never reached the hold", "perceive");
-  noteTimeLimit(s, false, 25);
+  noteTimeLimit(s, true, 25);
   EXPECT_EQ(s.failure_reason, "controller did not finish within 25 s (in perceive); never reached the hold");
   s = ended(false, "", "approach");
-  noteTimeLimit(s, false, 0.3);
+  noteTimeLimit(s, true, 0.3);
   EXPECT_EQ(s.failure_reason, "controller did not finish within 0.3 s (in approach)");
 }
 
-TEST(TimeLimitNote, ASuccessAFinishedControllerAndASimulationFailureAreLeftAsTheyAre) {
+TEST(TimeLimitNote, ASuccessATrialEndedOtherwiseAndASimulationFailureAreLeftAsTheyAre) {
   EpisodeSummary s = ended(true, "", "place");
-  noteTimeLimit(s, false, 16);
+  noteTimeLimit(s, true, 16);
   EXPECT_EQ(s.failure_reason, "");
   s = ended(false, "object not held by both pads at the end of the hold", "done");
-  noteTimeLimit(s, true, 25);
+  noteTimeLimit(s, false, 25);  // ended before the limit: the controller finished, or the object fell
   EXPECT_EQ(s.failure_reason, "object not held by both pads at the end of the hold");
   s = ended(false, "node 29 escaped the workspace", "lift");
   s.sim_failure = true;
-  noteTimeLimit(s, false, 25);
+  noteTimeLimit(s, true, 25);
   EXPECT_EQ(s.failure_reason, "node 29 escaped the workspace");
 }
 
