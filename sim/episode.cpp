@@ -104,16 +104,7 @@ EpisodeSummary runScriptedEpisode(const Scenario& scenario, std::ostream& trace,
     world.step();
     // (5) Sensors sample the new state; then ground truth.
     if (listener) listener->afterStep(scene, world.time());
-    const std::string bad = observer.blowUpReason();
-    if (!bad.empty()) {
-      sum.sim_failure = true;
-      sum.failure_reason = "simulation failure at t = " + std::to_string(toSeconds(world.time())) + " s: " + bad;
-      break;
-    }
-    if (observer.fellOffTable()) {  // a failed grasp that ends here: nothing below the table catches it
-      outcome.objectFellOffTable(toSeconds(world.time()));
-      break;
-    }
+    if (outcome.endsTrial(observer.checkStep(), toSeconds(world.time()), sum)) break;  // a blow-up or a fall off the table
     const bool trace_due = world.time() % trace_period_us == 0;
     const double now_s = toSeconds(world.time());
     const bool in_hold = now_s > hold_start && now_s <= hold_end;

@@ -131,20 +131,27 @@ bool GroundTruthObserver::fellOffTable() const {
   return beside && c.z() < hi.z();
 }
 
-std::string GroundTruthObserver::blowUpReason() const {
+GroundTruthObserver::StepHealth GroundTruthObserver::checkStep() const {
+  StepHealth h;
+  h.fell_off_table = fellOffTable();
+  h.blow_up = blowUpReason(h.fell_off_table);
+  return h;
+}
+
+std::string GroundTruthObserver::blowUpReason(bool fell_off_table) const {
   if (!object_.allFinite()) return "non-finite node position or velocity (NaN)";
   const double ke = object_.kineticEnergy();
   if (ke > energy_limit_J_) return "runaway kinetic energy " + std::to_string(ke) + " J";
   // A node 2 m from where the object started, or 5 cm below z = 0 (the table top), unless the whole
-  // object fell off the table's edge (fellOffTable): then its nodes are below the top because it
-  // is falling, a failed grasp and no blow-up (a frictionless ball pushed off by the closing
-  // fingers had been reported as one). A single node flung out of an object that still stands on
-  // the table stays a blow-up wherever it went.
-  const bool fell = fellOffTable();
+  // object fell off the table's edge: then its nodes are below the top because it is falling, a
+  // failed grasp and no blow-up (a frictionless ball pushed off by the closing fingers had been
+  // reported as one). A single node flung out of an object that still stands on the table stays
+  // a blow-up wherever it went.
   const Eigen::Vector3d start = object_.initialPose().translation();
   for (int i = 0; i < object_.nodeCount(); ++i) {
     const Eigen::Vector3d p = object_.nodePosition(i);
-    if ((p - start).norm() > 2.0 || (!fell && p.z() < -0.05)) return "node " + std::to_string(i) + " escaped the workspace";
+    if ((p - start).norm() > 2.0 || (!fell_off_table && p.z() < -0.05))
+      return "node " + std::to_string(i) + " escaped the workspace";
   }
   // The pads ride at the ends of the arm's and the fingers' chains, so a NaN anywhere in the
   // robot's state reaches their poses. The object can stay finite meanwhile: a controller's

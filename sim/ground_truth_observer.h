@@ -50,15 +50,22 @@ class GroundTruthObserver {
                       const btCollisionObject* table);
   /// Takes a sample from the world's last step; `strain` adds the per-tet strain pass (costlier).
   GroundTruthSample sample(double t_s, const std::vector<NodeContact>& contacts, bool strain) const;
-  /// Checks the body (NaN, runaway energy, escaped nodes) and the pads' poses (NaN: the robot blew
-  /// up) for a blow-up; returns an empty string when healthy, else the reason.
-  std::string blowUpReason() const;
-  /// True once the object's centre of mass is below the table's top and outside its footprint:
-  /// it slid or was pushed off the edge and is falling. A physical outcome, not a blow-up (the
-  /// runners end the trial there as a failed grasp); false without a table.
-  bool fellOffTable() const;
+  /// What the runners check after every step (OutcomeMeter::endsTrial ends the trial on either).
+  struct StepHealth {
+    /// Why the simulation failed, empty if it did not: NaN or runaway energy in the object, a node
+    /// 2 m from its start or 5 cm below the table top (unless the whole object fell off), or a
+    /// non-finite pad pose (the robot's state went NaN).
+    std::string blow_up;
+    /// The object's centre of mass is below the table's top and outside its footprint: it slid or
+    /// was pushed off the edge and is falling. A physical outcome, a failed grasp, not a blow-up.
+    /// Never without a table.
+    bool fell_off_table = false;
+  };
+  StepHealth checkStep() const;
 
  private:
+  bool fellOffTable() const;
+  std::string blowUpReason(bool fell_off_table) const;
   Eigen::Isometry3d fitPose() const;
   const SoftBody& object_;
   const btCollisionObject* pads_[2];

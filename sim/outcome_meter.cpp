@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <limits>
+#include <string>
 
 #include "sim/damage_model.h"
 #include "sim/grasp_scene.h"
@@ -35,6 +36,19 @@ void OutcomeMeter::add(const GroundTruthSample& gt, const Eigen::Isometry3d& X_W
   ++hold_samples_;
   held_at_end_ = gt.finger[0].nodes > 0 && gt.finger[1].nodes > 0;
   acc_.lift_height_m = gt.com_W.z() - z0_;
+}
+
+bool OutcomeMeter::endsTrial(const GroundTruthObserver::StepHealth& health, double t_s, EpisodeSummary& sum) {
+  if (!health.blow_up.empty()) {
+    sum.sim_failure = true;
+    sum.failure_reason = "simulation failure at t = " + std::to_string(t_s) + " s: " + health.blow_up;
+    return true;
+  }
+  if (health.fell_off_table) {  // nothing below the table catches it
+    fell_off_table_s_ = t_s;
+    return true;
+  }
+  return false;
 }
 
 void OutcomeMeter::finish(const GraspPlan& plan, const ResolvedObject& object, EpisodeSummary& sum) const {

@@ -21,9 +21,10 @@ class OutcomeMeter {
   /// Writes the outcome into `sum`: success needs both pads holding at the end of the hold, a rise
   /// of at least lift_height_m - max_slip_m and slip below max_slip_m.
   void finish(const GraspPlan& plan, const ResolvedObject& object, EpisodeSummary& sum) const;
-  /// The trial ended at t_s because the object fell off the table (GroundTruthObserver::
-  /// fellOffTable): finish() adds it to a failure's reason.
-  void objectFellOffTable(double t_s) { fell_off_table_s_ = t_s; }
+  /// Whether the runner must end the trial after the step that ended at t_s: on a blow-up, `sum`
+  /// becomes a simulation failure with its reason; on a fall off the table, finish() adds the
+  /// fall's time to a failure's reason.
+  bool endsTrial(const GroundTruthObserver::StepHealth& health, double t_s, EpisodeSummary& sum);
 
  private:
   double z0_;

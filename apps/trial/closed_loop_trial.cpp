@@ -179,16 +179,7 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
     gripper.update(world.stepSeconds());
     world.step();
     rig.afterStep(scene, world.time());
-    const std::string bad = observer.blowUpReason();
-    if (!bad.empty()) {
-      sum.sim_failure = true;
-      sum.failure_reason = "simulation failure at t = " + std::to_string(toSeconds(world.time())) + " s: " + bad;
-      break;
-    }
-    if (observer.fellOffTable()) {  // a failed grasp that ends here: nothing below the table catches it
-      outcome.objectFellOffTable(toSeconds(world.time()));
-      break;
-    }
+    if (outcome.endsTrial(observer.checkStep(), toSeconds(world.time()), sum)) break;  // a blow-up or a fall off the table
     const std::string state = controller->stateName();
     const bool in_hold = state == "hold_transport";
     const bool in_contact_window = state == "load" || state == "lift" || in_hold || state == "place";

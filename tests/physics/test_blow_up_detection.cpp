@@ -1,5 +1,5 @@
-// GroundTruthObserver::blowUpReason, the check behind every "simulation failure" of a trial, and
-// fellOffTable, which tells a physical fall from a blow-up: a healthy scene passes, a NaN in a
+// GroundTruthObserver::checkStep, behind every "simulation failure" of a trial and every fall off
+// the table, which it tells apart from a blow-up: a healthy scene passes, a NaN in a
 // pad's pose is caught (that is how a robot that blew up shows while the object may stay finite:
 // a controller's infinite stiffness once ran 10 s of NaN joint angles as an ordinary failure to
 // reach the hold), and an object that fell off the table's edge is a fall, not a blow-up.
@@ -25,12 +25,12 @@ TEST(BlowUpDetection, ANonFinitePadPoseIsABlowUpEvenWithAFiniteObject) {
   pad_left.getWorldTransform().setIdentity();
   pad_right.getWorldTransform().setIdentity();
   GroundTruthObserver observer(body, &pad_left, &pad_right, nullptr);
-  EXPECT_EQ(observer.blowUpReason(), "");
+  EXPECT_EQ(observer.checkStep().blow_up, "");
   pad_right.getWorldTransform().setOrigin(btVector3(0.1, std::nan(""), 0));
-  EXPECT_EQ(observer.blowUpReason(), "non-finite pad pose (the robot's state went NaN)");
+  EXPECT_EQ(observer.checkStep().blow_up, "non-finite pad pose (the robot's state went NaN)");
   pad_right.getWorldTransform().setIdentity();
   pad_left.getWorldTransform().getBasis()[2].setZ(std::numeric_limits<double>::infinity());
-  EXPECT_EQ(observer.blowUpReason(), "non-finite pad pose (the robot's state went NaN)");
+  EXPECT_EQ(observer.checkStep().blow_up, "non-finite pad pose (the robot's state went NaN)");
 }
 
 // An object beside the table and below its top slid or was pushed off the edge: a failed grasp,
@@ -45,8 +45,8 @@ TEST(BlowUpDetection, AnObjectOffTheTablesEdgeFellAndOneThroughItsTopEscaped) {
     SoftBody& body = world.addSoftBody(makeBox({0.04, 0.04, 0.04}, Eigen::Vector3i(2, 2, 2)), SoftMaterial{},
                                        Eigen::Isometry3d(Eigen::Translation3d(object_at)));
     GroundTruthObserver observer(body, nullptr, nullptr, table);
-    fell = observer.fellOffTable();
-    blow_up = observer.blowUpReason();
+    fell = observer.checkStep().fell_off_table;
+    blow_up = observer.checkStep().blow_up;
   };
   bool fell = true;
   std::string blow_up = "?";

@@ -1,5 +1,6 @@
-// OutcomeMeter's verdict: a trial that never reached the hold fails with that reason, and one
-// whose object fell off the table says so after it (the runner ends the trial at the fall).
+// OutcomeMeter's verdict: a trial that never reached the hold fails with that reason, one whose
+// object fell off the table says so after it, and a blow-up is a simulation failure (endsTrial
+// tells the runner to stop at either).
 #include <gtest/gtest.h>
 
 #include "sim/grasp_scene.h"
@@ -15,9 +16,20 @@ TEST(OutcomeMeter, AFallOffTheTableIsAddedToTheFailuresReason) {
   EXPECT_FALSE(plain.success);
   EXPECT_EQ(plain.failure_reason, "never reached the hold");
   OutcomeMeter meter(0.03);
-  meter.objectFellOffTable(6.909);
+  EXPECT_FALSE(meter.endsTrial({}, 6.9085, fell));  // a healthy step
+  EXPECT_TRUE(meter.endsTrial({"", true}, 6.909, fell));
   meter.finish(plan, object, fell);
   EXPECT_FALSE(fell.success);
   EXPECT_FALSE(fell.sim_failure);
   EXPECT_EQ(fell.failure_reason, "never reached the hold; the object fell off the table at t = 6.909 s");
+}
+
+TEST(OutcomeMeter, ABlowUpEndsTheTrialAsASimulationFailure) {
+  EpisodeSummary sum;
+  OutcomeMeter meter(0.03);
+  EXPECT_TRUE(meter.endsTrial({"node 13 escaped the workspace", false}, 3.2675, sum));
+  meter.finish(GraspPlan{}, ResolvedObject{}, sum);
+  EXPECT_TRUE(sum.sim_failure);
+  EXPECT_FALSE(sum.success);
+  EXPECT_EQ(sum.failure_reason, "simulation failure at t = 3.267500 s: node 13 escaped the workspace");
 }
