@@ -107,10 +107,9 @@ SphereSqueezeResult runSphereSqueeze(const SphereSqueezeSpec& spec) {
     const double t = step * h;
     if (t > t_end + 1e-12) break;
     if (spec.progress && t >= (tenths_reported + 1) * 0.1 * t_end) {
-      // Every tenth of the run, once it has taken 5 s: the default squeeze (2 s) stays quiet.
       ++tenths_reported;
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-      if (wall >= 5.0) {
+      if (wall >= spec.progress_after_wall_s) {
         char line[120];
         std::snprintf(line, sizeof line, "  squeeze: %d %% of %.3g s simulated, %.0f s wall\n", 10 * tenths_reported, t_end, wall);
         *spec.progress << line << std::flush;

@@ -50,9 +50,11 @@ struct SphereSqueezeSpec {
   std::optional<double> bruise_pressure_kPa;
   double post_rupture_s = 0.05;      ///< keep squeezing this long after rupture, then stop
   PhysicsSettings physics;           ///< gravity is forced to zero; substeps raised to the stable count
-  /// If set, a line at every tenth of the simulated time once the run has taken 5 s: a fine mesh
-  /// or a stiff material runs for minutes (20 cells: 2.4 min on this machine).
+  /// If set, a line at every tenth of the simulated time once the run has taken
+  /// progress_after_wall_s: a fine mesh or a stiff material runs for minutes (20 cells: 2.4 min
+  /// on this machine), and a squeeze of seconds stays quiet.
   std::ostream* progress = nullptr;
+  double progress_after_wall_s = 5.0;
 };
 
 struct SqueezeSample {

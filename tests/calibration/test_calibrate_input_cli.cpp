@@ -121,7 +121,6 @@ TEST(SqueezeCheckCli, AClosureBeyondTheGeometryIsRefusedAtOnce) {
 TEST(SqueezeCheckCli, TheHeaderNamesTheClosingRateAndTheDensity) {
   RunResult r = run("calibrate squeeze-check --closure-mm 0.6", 300);
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_EQ(r.out.find("squeeze:"), std::string::npos) << "a squeeze of seconds prints no progress\n" << r.out;
   const std::string header = lineStartingWith(r.out, "# R ");
   EXPECT_NE(header.find("density 4000 kg/m^3"), std::string::npos) << r.out;
   EXPECT_NE(header.find("closing at 10 mm/s"), std::string::npos) << r.out;

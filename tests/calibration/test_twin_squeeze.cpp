@@ -3,7 +3,10 @@
 // the plate's closure is the sphere's own shortening).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <string>
 
 #include "calibration/twin/graded_sphere_mesh.h"
 #include "calibration/twin/twin_contact_law.h"
@@ -89,6 +92,25 @@ TEST(TwinContactLaw, FitRecoversModulusAndPreloadOfAScaledCopy) {
   // Similarity in E: at E the same closure gives E / E_ref times the force and the pressure.
   const double F = law.force_N_at(1.5, E);
   EXPECT_NEAR(law.peakPressure_kPa_at(F, E), E / law.reference_E_Pa * 40.0 * std::sqrt(1.5), 0.5);
+}
+
+// A long squeeze reports every tenth of its simulated time once it has run progress_after_wall_s;
+// a short one says nothing (the threshold, not the machine's speed, decides here).
+TEST(SphereSqueeze, ProgressLinesComeOnlyAfterTheirWallTime) {
+  const cal::SqueezeGeometry g{25.0, 0.3, ""};
+  cal::SphereSqueezeSpec spec = cal::twinCalibrationSqueeze(g, 5e5, 0.3);
+  std::ostringstream lines;
+  spec.progress = &lines;
+  spec.progress_after_wall_s = 0;
+  cal::runSphereSqueeze(spec);
+  const std::string all = lines.str();
+  EXPECT_EQ(std::count(all.begin(), all.end(), '\n'), 10) << all;
+  EXPECT_NE(all.find("squeeze: 10 % of"), std::string::npos) << all;
+  EXPECT_NE(all.find("squeeze: 100 % of"), std::string::npos) << all;
+  lines.str("");
+  spec.progress_after_wall_s = 1e9;
+  cal::runSphereSqueeze(spec);
+  EXPECT_EQ(lines.str(), "");
 }
 
 TEST(SphereSqueeze, BothPadsCarryTheSqueezeAndClosureIsTheSpheresShortening) {
