@@ -160,11 +160,13 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
       command_line.push(controller->update(t, sink.inbox), t);
       sink.clear();
     }
-    command_line.popDue(t, [&](ControlCommand&& c, TimeUs) { active = c; });
+    bool arrived = false;
+    command_line.popDue(t, [&](ControlCommand&& c, TimeUs) { active = c, arrived = true; });
     // A NaN or infinite torque (from a controller's infinite gain, say) stays NaN through the
     // effort clamp and blows the arm up a step later: the same simulation failure, reported one
-    // step earlier with its cause instead of as the NaN pose it leads to.
-    if (const std::string bad = nonFiniteCommand(active); !bad.empty()) {
+    // step earlier with its cause instead of as the NaN pose it leads to. Checked once per command,
+    // when it arrives, not at every physics step that holds it.
+    if (const std::string bad = arrived ? nonFiniteCommand(active) : std::string(); !bad.empty()) {
       sum.sim_failure = true;
       sum.failure_reason = "simulation failure at t = " + formatSeconds(toSeconds(t)) + " s: the controller commanded " + bad;
       break;
