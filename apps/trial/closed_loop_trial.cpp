@@ -255,6 +255,7 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
   sum.real_time_factor = sum.wall_time_s > 0 ? sum.sim_time_s / sum.wall_time_s : 0;
   outcome.finish(scenario.grasp, scene.resolvedObject(), sum);
   noteTimeLimit(sum, !controller->finished() && world.time() >= end_us, options.max_duration_s);
+  noteControllerGaveUp(sum, transitionLog(*controller));
   return sum;
 }
 
@@ -271,6 +272,14 @@ void noteTimeLimit(EpisodeSummary& sum, bool stopped_by_limit, double max_durati
   if (sum.sim_failure || sum.success || !stopped_by_limit) return;
   sum.failure_reason = "controller did not finish within " + formatSeconds(max_duration_s) + " s (in " + sum.final_state +
                        ")" + (sum.failure_reason.empty() ? "" : "; " + sum.failure_reason);
+}
+
+void noteControllerGaveUp(EpisodeSummary& sum, const TransitionLog* log) {
+  if (sum.success || sum.sim_failure || !log || log->size() == 0) return;
+  const TransitionRecord& last = log->at(log->size() - 1);
+  if (last.to != GraspState::kFailed) return;
+  sum.failure_reason += (sum.failure_reason.empty() ? "" : "; ") + std::string("the controller gave up at t = ") +
+                        formatSeconds(toSeconds(last.t_us)) + " s (" + transitionText(last) + ")";
 }
 
 }  // namespace twin

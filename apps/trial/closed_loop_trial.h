@@ -9,6 +9,7 @@
 #include <string>
 
 #include "controller/controller_config.h"
+#include "controller/grasp_state_machine.h"
 #include "core/control_interface.h"
 #include "core/config.h"
 #include "sensors/sensor_timing.h"
@@ -52,5 +53,12 @@ std::string nonFiniteCommand(const ControlCommand& command);
 /// the hold succeeded even if the limit caught the controller while placing it (sum.final_state
 /// says where it stopped).
 void noteTimeLimit(EpisodeSummary& sum, bool stopped_by_limit, double max_duration_s);
+
+/// Appends to a failure's sum.failure_reason why the controller gave up, when its last recorded
+/// transition ended in `failed` ("never reached the hold; the controller gave up at t = 3 s
+/// (perceive->failed: timeout: no object perceived)"): the outcome's reason says what the trial
+/// lacked, this says why. Not for a success or a simulation failure, nor for a controller without
+/// a transition log (null) or one that did not end in `failed`.
+void noteControllerGaveUp(EpisodeSummary& sum, const TransitionLog* log);
 
 }  // namespace twin

@@ -2,7 +2,8 @@
 // named before the outcome's reason for a failure, and a success keeps an empty failure_reason
 // even when the limit caught the controller while placing (it printed "success=true (controller
 // did not finish within 16 s (in place); )" before). nonFiniteCommand: the commands the runner
-// refuses.
+// refuses. noteControllerGaveUp: a failure says why the controller gave up (the outcome's
+// reason alone said "never reached the hold" when the camera was off and nothing was perceived).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -54,4 +55,43 @@ TEST(NonFiniteCommand, NamesTheJointOrTheGripperAndPassesFiniteCommands) {
   c.tau_Nm[1] = 1e300;  // finite: the effort clamp takes it
   c.gripper.force_N = std::nan("");
   EXPECT_EQ(nonFiniteCommand(c), "a non-finite grip force or closing speed");
+}
+
+namespace {
+TransitionLog logEndingIn(GraspState to, const char* reason) {
+  TransitionLog log;
+  log.push({fromSeconds(0.118), GraspState::kPerceive, GraspState::kPreGrasp, "object perceived"});
+  log.push({fromSeconds(3.0), GraspState::kPreGrasp, to, reason});
+  return log;
+}
+}  // namespace
+
+TEST(ControllerGaveUpNote, AFailureSaysWhenAndWhyTheControllerGaveUp) {
+  const TransitionLog log = logEndingIn(GraspState::kFailed, "timeout");
+  EpisodeSummary s = ended(false, "never reached the hold", "failed");
+  noteControllerGaveUp(s, &log);
+  EXPECT_EQ(s.failure_reason, "never reached the hold; the controller gave up at t = 3 s (pre_grasp->failed: timeout)");
+  s = ended(false, "", "failed");
+  noteControllerGaveUp(s, &log);
+  EXPECT_EQ(s.failure_reason, "the controller gave up at t = 3 s (pre_grasp->failed: timeout)");
+}
+
+TEST(ControllerGaveUpNote, OtherEndingsAreLeftAsTheyAre) {
+  const TransitionLog failed = logEndingIn(GraspState::kFailed, "timeout");
+  EpisodeSummary s = ended(true, "", "failed");  // held through the hold, then failed while placing
+  noteControllerGaveUp(s, &failed);
+  EXPECT_EQ(s.failure_reason, "");
+  s = ended(false, "node 29 escaped the workspace", "failed");
+  s.sim_failure = true;
+  noteControllerGaveUp(s, &failed);
+  EXPECT_EQ(s.failure_reason, "node 29 escaped the workspace");
+  const TransitionLog running = logEndingIn(GraspState::kApproach, "above the grasp");
+  s = ended(false, "never reached the hold", "approach");
+  noteControllerGaveUp(s, &running);
+  EXPECT_EQ(s.failure_reason, "never reached the hold");
+  noteControllerGaveUp(s, nullptr);  // a learned policy keeps no transition log
+  EXPECT_EQ(s.failure_reason, "never reached the hold");
+  const TransitionLog empty;
+  noteControllerGaveUp(s, &empty);
+  EXPECT_EQ(s.failure_reason, "never reached the hold");
 }
