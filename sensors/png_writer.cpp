@@ -106,18 +106,22 @@ void writePngGrey16(const std::string& path, int width_px, int height_px, const 
   writeAtomically(path, width_px, height_px, 16, PNG_COLOR_TYPE_GRAY, rows);
 }
 
-RgbImage makeContactSheet(const std::vector<RgbImage>& images, int tile_height_px, int columns, int gap_px) {
+RgbImage makeContactSheet(const std::vector<RgbImage>& images, int tile_height_px, int columns, int gap_px,
+                          int max_tile_width_px) {
   if (images.empty()) throw ImageWriteError("contact sheet: no images");
   if (tile_height_px <= 0) throw ImageWriteError("contact sheet: tile height must be positive");
   gap_px = std::max(gap_px, 0);
   const std::size_t per_row = columns > 0 ? static_cast<std::size_t>(columns) : images.size();
-  std::vector<int> tile_w(images.size());
+  std::vector<int> tile_w(images.size()), tile_h(images.size());
   for (std::size_t i = 0; i < images.size(); ++i) {
     const RgbImage& im = images[i];
     if (im.width_px <= 0 || im.height_px <= 0 ||
         im.rgb.size() != 3ull * static_cast<std::size_t>(im.width_px) * static_cast<std::size_t>(im.height_px))
       throw ImageWriteError("contact sheet: image " + std::to_string(i) + " has inconsistent size");
-    tile_w[i] = std::max(1, static_cast<int>(std::lround(static_cast<double>(im.width_px) * tile_height_px / im.height_px)));
+    double scale = static_cast<double>(tile_height_px) / im.height_px;
+    if (max_tile_width_px > 0 && im.width_px * scale > max_tile_width_px) scale = static_cast<double>(max_tile_width_px) / im.width_px;
+    tile_w[i] = std::max(1, static_cast<int>(std::lround(im.width_px * scale)));
+    tile_h[i] = std::clamp(static_cast<int>(std::lround(im.height_px * scale)), 1, tile_height_px);
   }
   const std::size_t n_rows = (images.size() + per_row - 1) / per_row;
   int sheet_w = 0;
@@ -135,8 +139,9 @@ RgbImage makeContactSheet(const std::vector<RgbImage>& images, int tile_height_p
     const int y0 = gap_px + static_cast<int>(r) * (tile_height_px + gap_px);
     for (std::size_t i = r * per_row; i < std::min(images.size(), (r + 1) * per_row); ++i) {
       const RgbImage& im = images[i];
-      const double sx = static_cast<double>(im.width_px) / tile_w[i], sy = static_cast<double>(im.height_px) / tile_height_px;
-      for (int y = 0; y < tile_height_px; ++y) {
+      const double sx = static_cast<double>(im.width_px) / tile_w[i], sy = static_cast<double>(im.height_px) / tile_h[i];
+      const int y_top = y0 + (tile_height_px - tile_h[i]) / 2;
+      for (int y = 0; y < tile_h[i]; ++y) {
         // Bilinear sample at the source position of this output pixel's centre.
         const double fy = std::clamp((y + 0.5) * sy - 0.5, 0.0, im.height_px - 1.0);
         const int ya = static_cast<int>(fy), yb = std::min(ya + 1, im.height_px - 1);
@@ -145,7 +150,7 @@ RgbImage makeContactSheet(const std::vector<RgbImage>& images, int tile_height_p
           const double fx = std::clamp((x + 0.5) * sx - 0.5, 0.0, im.width_px - 1.0);
           const int xa = static_cast<int>(fx), xb = std::min(xa + 1, im.width_px - 1);
           const double wx = fx - xa;
-          std::uint8_t* out = &sheet.rgb[3ull * (static_cast<std::size_t>(y0 + y) * sheet.width_px + x0 + x)];
+          std::uint8_t* out = &sheet.rgb[3ull * (static_cast<std::size_t>(y_top + y) * sheet.width_px + x0 + x)];
           for (int c = 0; c < 3; ++c) {
             auto at = [&](int xx, int yy) { return static_cast<double>(im.rgb[3ull * (static_cast<std::size_t>(yy) * im.width_px + xx) + c]); };
             const double v = (1 - wy) * ((1 - wx) * at(xa, ya) + wx * at(xb, ya)) + wy * ((1 - wx) * at(xa, yb) + wx * at(xb, yb));
@@ -160,8 +165,8 @@ RgbImage makeContactSheet(const std::vector<RgbImage>& images, int tile_height_p
 }
 
 void writeContactSheet(const std::string& path, const std::vector<RgbImage>& images, int tile_height_px, int columns,
-                       int gap_px) {
-  const RgbImage sheet = makeContactSheet(images, tile_height_px, columns, gap_px);
+                       int gap_px, int max_tile_width_px) {
+  const RgbImage sheet = makeContactSheet(images, tile_height_px, columns, gap_px, max_tile_width_px);
   writePngRgb8(path, sheet.width_px, sheet.height_px, sheet.rgb);
 }
 

@@ -27,10 +27,13 @@ void writePngGrey16(const std::string& path, int width_px, int height_px, const 
 
 /// Tiles images of any sizes into one: each scaled (bilinear) to `tile_height_px`, keeping its aspect
 /// ratio, placed left to right in rows of at most `columns` tiles (0 = one row), `gap_px` apart on a
-/// dark grey background.
-RgbImage makeContactSheet(const std::vector<RgbImage>& images, int tile_height_px, int columns = 0, int gap_px = 4);
+/// dark grey background. With `max_tile_width_px` > 0 an image wider than that at this height is
+/// scaled to that width instead (shorter, centred in its row), so a 4096 x 16 image does not make
+/// the sheet 60,000 px wide.
+RgbImage makeContactSheet(const std::vector<RgbImage>& images, int tile_height_px, int columns = 0, int gap_px = 4,
+                          int max_tile_width_px = 0);
 void writeContactSheet(const std::string& path, const std::vector<RgbImage>& images, int tile_height_px,
-                       int columns = 0, int gap_px = 4);
+                       int columns = 0, int gap_px = 4, int max_tile_width_px = 0);
 
 
 }  // namespace twin::sensors

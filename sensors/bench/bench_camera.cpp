@@ -240,7 +240,7 @@ int runOne(int frames, int width, int height, double overlap_ms, bool trim_fix, 
     writePngRgb8(png_prefix + "_rgb.png", width, height, msg.rgb);
     writePngGrey16(png_prefix + "_depth.png", width, height, msg.depth_mm);
     RgbImage rgb{width, height, msg.rgb};
-    writeContactSheet(png_prefix + "_sheet.png", {rgb, depthToRgb(width, height, msg.depth_mm, depthPreviewRange(msg.depth_mm))}, 240);
+    writeContactSheet(png_prefix + "_sheet.png", {rgb, depthToRgb(width, height, msg.depth_mm, depthPreviewRange(msg.depth_mm))}, 240, 0, 4, 480);
   }
   const char* lp = std::getenv("LP_NUM_THREADS");
   const Stats t = stats(sync_total), s = stats(sync_submit), r = stats(sync_read), m = stats(sync_model);

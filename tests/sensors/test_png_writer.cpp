@@ -133,3 +133,25 @@ TEST(PngWriter, ContactSheetScalesTilesToOneHeight) {
   EXPECT_EQ(readPng((dir / "sheet.png").string()).width, static_cast<png_uint_32>(sheet.width_px));
   fs::remove_all(dir);
 }
+
+// A dump at an unusual camera or pad resolution made a sheet 245,780 px wide (a 4096 x 16 camera
+// frame scaled to 240 px high). With a width bound the wide tile is scaled to it, shorter and
+// centred in its row; tiles inside the bound are as before.
+TEST(PngWriter, ContactSheetBoundsTheWidthOfWideTiles) {
+  RgbImage wide{400, 10, std::vector<std::uint8_t>(400 * 10 * 3, 255)};
+  RgbImage a{40, 30, std::vector<std::uint8_t>(40 * 30 * 3, 200)};
+  const RgbImage unbounded = makeContactSheet({wide, a}, 20, 0, 4);
+  EXPECT_EQ(unbounded.width_px, 4 + 800 + 4 + 27 + 4);
+  const RgbImage sheet = makeContactSheet({wide, a}, 20, 0, 4, 50);
+  // The wide tile 50 x 1 (400 x 10 scaled by 1/8, rounded), the other 27 x 20 as before.
+  EXPECT_EQ(sheet.width_px, 4 + 50 + 4 + 27 + 4);
+  EXPECT_EQ(sheet.height_px, 4 + 20 + 4);
+  auto px = [&](int x, int y) { return sheet.rgb[3 * (static_cast<std::size_t>(y) * sheet.width_px + x)]; };
+  EXPECT_EQ(px(4 + 25, 4 + 9), 255);  // the wide tile's one row, (20 - 1) / 2 px down the row
+  EXPECT_EQ(px(4 + 25, 4 + 8), 40);   // background above and below it
+  EXPECT_EQ(px(4 + 25, 4 + 10), 40);
+  EXPECT_EQ(px(4 + 50 + 4 + 13, 14), 200);
+  // An image inside the bound is scaled to the height as without one.
+  const RgbImage same = makeContactSheet({a}, 20, 0, 4, 50);
+  EXPECT_EQ(same.rgb, makeContactSheet({a}, 20, 0, 4).rgb);
+}
