@@ -1,11 +1,14 @@
 #include "sim/scenario.h"
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "core/config.h"
 #include "core/error.h"
 #include "sim/catalog_overlay_loader.h"
 #include "sim/object_catalog.h"
+#include "sim/tet_mesh_generators.h"
 #include "sim/urdf_loader.h"
 
 namespace twin {
@@ -21,6 +24,37 @@ SoftMaterial parseMaterial(const ConfigNode& n, SoftMaterial m) {
   m.damping_s = n.numberIn("damping_s", m.damping_s, 0.0, 1.0);
   m.friction = n.numberIn("friction", m.friction, 0.0, 5.0);
   return m;
+}
+
+// The largest mesh a described object may have. A step's cost grows faster than the node count
+// (README, Speed: 16 ms a physics step at 1,728 nodes; measured 2026-12-14, a 0.3 m ball of 5,832
+// nodes simulated its first second within 90 s of wall time, one of 19,683 had not in 90 s), and
+// that ball at the 2 mm cell the range allows would be 3.4 million nodes, which filled 4 GB
+// and printed no progress in two minutes.
+constexpr long long kMaxObjectNodes = 20000;
+
+// The generators' own grid (sim/tet_mesh_generators.h): cellsAlong cells per axis, at least 2
+// for the round shapes, 1 for a box; nodes = product of (cells + 1).
+long long objectNodeCount(const std::string& shape, const Eigen::Vector3d& size_m, double cell_size_m) {
+  const int min_cells = shape == "box" ? 1 : 2;
+  long long nodes = 1;
+  for (int a = 0; a < 3; ++a) nodes *= cellsAlong(size_m[a], cell_size_m, min_cells) + 1;
+  return nodes;
+}
+
+void checkNodeBudget(const ConfigNode& n, const ObjectSpec& o) {
+  const long long nodes = objectNodeCount(o.shape, o.size_m, o.cell_size_m);
+  if (nodes <= kMaxObjectNodes) return;
+  double cell = o.cell_size_m;  // the smallest cell within budget, to 2 significant digits
+  while (objectNodeCount(o.shape, o.size_m, cell) > kMaxObjectNodes) cell *= 1.01;
+  const double scale = std::pow(10.0, std::floor(std::log10(cell)) - 1);
+  cell = std::ceil(cell / scale) * scale;
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "%g m cuts this %s into %lld nodes, more than the %lld the twin accepts (a physics step "
+                "costs 16 ms at 1,728 nodes and grows faster than the count); use a cell of at least %g m",
+                o.cell_size_m, o.shape.c_str(), nodes, kMaxObjectNodes, cell);
+  n.fail("cell_size_m", text);
 }
 
 ObjectSpec parseObject(const ConfigNode& n) {
@@ -67,6 +101,7 @@ ObjectSpec parseObject(const ConfigNode& n) {
   o.position_xy_m = {xy[0], xy[1]};
   o.yaw_rad = n.numberIn("yaw_deg", 0.0, -180.0, 180.0) * M_PI / 180.0;
   if (auto m = n.optionalMap("material")) o.material = parseMaterial(*m, o.material);
+  if (o.category.empty()) checkNodeBudget(n, o);  // a catalog object brings its own mesh
   return o;
 }
 

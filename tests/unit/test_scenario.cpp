@@ -57,6 +57,26 @@ TEST(Scenario, BadInputNamesFileFieldAndExpectation) {
   EXPECT_EQ(errorOf("output:\n  trace_rate_hz: 250\n"), "");
 }
 
+// A 0.3 m sphere at the 2 mm cell the range allows would be 3.4 million nodes: the run filled 4 GB
+// building it and printed nothing for minutes. The node budget refuses it before anything is built.
+TEST(Scenario, AnObjectMeshPastTheNodeBudgetIsRefusedWithACellThatFits) {
+  const std::string big = "object:\n  size_m: [0.3, 0.3, 0.3]\n  position_xy_m: [-0.55, -0.13]\n  cell_size_m: ";
+  const std::string m = errorOf(big + "0.002\n");
+  EXPECT_NE(m.find("object.cell_size_m"), std::string::npos) << m;
+  EXPECT_NE(m.find("3442951 nodes"), std::string::npos) << m;  // 151 x 151 x 151
+  EXPECT_NE(m.find("more than the 20000"), std::string::npos) << m;
+  EXPECT_NE(m.find("at least 0.012 m"), std::string::npos) << m;
+  // The suggested cell fits (26 cells, 27^3 = 19683 nodes); the next finer cell that adds a layer does not.
+  EXPECT_EQ(errorOf(big + "0.012\n"), "");
+  EXPECT_NE(errorOf(big + "0.0115\n").find("21952 nodes"), std::string::npos);  // 27 cells, 28^3
+  // A box is counted per axis: 51 x 51 x 4 nodes for this plate (2.5 cells through it round up to 3).
+  EXPECT_EQ(errorOf("object:\n  shape: box\n  size_m: [0.1, 0.1, 0.005]\n  cell_size_m: 0.002\n"), "");
+  EXPECT_NE(errorOf("object:\n  shape: box\n  size_m: [0.3, 0.3, 0.005]\n  cell_size_m: 0.002\n").find("91204 nodes"),
+            std::string::npos);  // 151 x 151 x 4
+  // A catalog object brings its own mesh: the described shape's cell is not counted.
+  EXPECT_EQ(errorOf("object:\n  category: tomato\n  cell_size_m: 0.002\n  size_m: [0.3, 0.3, 0.3]\n"), "");
+}
+
 TEST(Scenario, ShippedScenariosLoad) {
   EXPECT_NO_THROW(loadScenario(std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml"));
 }
