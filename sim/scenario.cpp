@@ -127,7 +127,9 @@ GraspPlan parseGrasp(const ConfigNode& n) {
 
 void parsePhysics(const ConfigNode& n, Scenario& s) {
   n.allowOnly({"rate_hz", "substeps", "cg_tolerance", "cg_max_iterations", "contact_iterations"});
-  const double rate = n.numberIn("rate_hz", 2000.0, 250.0, 20000.0);
+  // 500 Hz is the slowest rate with whole steps in the 2 ms control period (the range said 250,
+  // which no check below lets through).
+  const double rate = n.numberIn("rate_hz", 2000.0, 500.0, 20000.0);
   const double period_us = 1e6 / rate;
   if (std::abs(period_us - std::round(period_us)) > 1e-9 || static_cast<long long>(std::round(period_us)) % 2 != 0 ||
       2000 % static_cast<long long>(std::round(period_us)) != 0)

@@ -44,6 +44,8 @@ TEST(Scenario, BadInputNamesFileFieldAndExpectation) {
   EXPECT_NE(m.find("file not found"), std::string::npos) << m;
   m = errorOf("grasp:\n  grasp_force_N: -1\n");
   EXPECT_NE(m.find("grasp.grasp_force_N"), std::string::npos) << m;
+  m = errorOf("physics:\n  rate_hz: 250\n");  // in the old range, but no whole steps in 2 ms
+  EXPECT_NE(m.find("[500, 20000]"), std::string::npos) << m;
   m = errorOf("physics:\n  substeps: 0\n");
   EXPECT_NE(m.find("physics.substeps"), std::string::npos) << m;
   // A trace period that is not a whole number of physics steps would meet a step only every least
