@@ -118,7 +118,9 @@ GraspPlan parseGrasp(const ConfigNode& n) {
   g.close_s = n.numberIn("close_s", g.close_s, 0.05, 30.0);
   g.lift_height_m = n.numberIn("lift_height_m", g.lift_height_m, 0.0, 0.5);
   g.lift_s = n.numberIn("lift_s", g.lift_s, 0.05, 30.0);
-  g.hold_s = n.numberIn("hold_s", g.hold_s, 0.0, 60.0);
+  // Success is judged over the hold (held by both pads, lift, slip): a hold of 0 s was in the range
+  // and made every scripted trial fail with "never reached the hold". 10 ms is 5 control cycles.
+  g.hold_s = n.numberIn("hold_s", g.hold_s, 0.01, 60.0);
   g.place_s = n.numberIn("place_s", g.place_s, 0.05, 30.0);
   g.release_s = n.numberIn("release_s", g.release_s, 0.05, 30.0);
   g.max_slip_m = n.numberIn("max_slip_m", g.max_slip_m, 0.0, 0.1);

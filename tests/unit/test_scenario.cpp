@@ -46,6 +46,9 @@ TEST(Scenario, BadInputNamesFileFieldAndExpectation) {
   EXPECT_NE(m.find("grasp.grasp_force_N"), std::string::npos) << m;
   m = errorOf("physics:\n  rate_hz: 250\n");  // in the old range, but no whole steps in 2 ms
   EXPECT_NE(m.find("[500, 20000]"), std::string::npos) << m;
+  m = errorOf("grasp:\n  hold_s: 0\n");  // success is judged over the hold: it must last
+  EXPECT_NE(m.find("grasp.hold_s"), std::string::npos) << m;
+  EXPECT_NE(m.find("[0.01, 60]"), std::string::npos) << m;
   m = errorOf("physics:\n  substeps: 0\n");
   EXPECT_NE(m.find("physics.substeps"), std::string::npos) << m;
   // A trace period that is not a whole number of physics steps would meet a step only every least
