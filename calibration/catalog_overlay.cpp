@@ -35,6 +35,12 @@ void emitTwinReference(YAML::Emitter& out, const TwinCatalogValues& t) {
 
 }  // namespace
 
+std::string notMappedReason(const TwinCatalogValues& v, int trials) {
+  return "none of its " + std::to_string(trials) + " trials could be mapped to the twin (fits failed: " +
+         std::to_string(v.trials_failed) + ", beyond the set-up's closure cap: " + std::to_string(v.trials_beyond_cap) +
+         "); the twin keeps the catalog's values";
+}
+
 std::string formatCatalogOverlay(const CalibrationModel& model, const std::map<std::string, TwinCatalogValues>& twin) {
   YAML::Emitter out;
   out.SetDoublePrecision(6);
@@ -43,10 +49,15 @@ std::string formatCatalogOverlay(const CalibrationModel& model, const std::map<s
   out << YAML::BeginMap;
   out << YAML::Key << "format" << YAML::Value << "twin-catalog-overlay-v1";
   out << YAML::Key << "objects" << YAML::Value << YAML::BeginMap;
+  std::map<std::string, std::string> not_mapped;
   for (const auto& [name, c] : model.categories) {
     const auto mapped = twin.find(name);
     const TwinCatalogValues* t = mapped == twin.end() ? nullptr : &mapped->second;
     const bool twin_ok = t != nullptr && t->youngs_modulus_Pa.n > 0;
+    if (t != nullptr && !twin_ok) {
+      not_mapped[name] = notMappedReason(*t, c.trials);
+      continue;
+    }
     const char* no_twin = t == nullptr ? "twin mapping not computed (`twin calibrate fit --no-twin-mapping`); the Hertz "
                                          "values below are not what the twin needs"
                                        : "no twin mapping for this category (no trial could be fitted against the twin's "
@@ -141,6 +152,11 @@ std::string formatCatalogOverlay(const CalibrationModel& model, const std::map<s
     out << YAML::EndMap;
   }
   out << YAML::EndMap;
+  if (!not_mapped.empty()) {
+    out << YAML::Key << "not_mapped" << YAML::Value << YAML::BeginMap;
+    for (const auto& [name, why] : not_mapped) out << YAML::Key << name << YAML::Value << why;
+    out << YAML::EndMap;
+  }
   if (model.silicone) {
     out << YAML::Key << "materials" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "silicone" << YAML::Value << YAML::BeginMap;

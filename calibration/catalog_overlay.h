@@ -33,8 +33,16 @@ struct TwinCatalogValues {
   std::string setup;                   ///< the declared mesh and squeeze, in words
 };
 
-/// The overlay text. A category missing from `twin` gets youngs_modulus_Pa and the damage threshold
-/// as null with the reason, so that loading it fails loudly instead of applying Hertz values.
+/// Why a category with `trials` trials has no twin values (v.youngs_modulus_Pa.n == 0): "none of its
+/// 1 trials could be mapped to the twin (fits failed: 1, beyond the set-up's closure cap: 0); ...".
+std::string notMappedReason(const TwinCatalogValues& v, int trials);
+
+/// The overlay text. A category missing from `twin` (no mapping computed: `fit --no-twin-mapping`)
+/// gets youngs_modulus_Pa and the damage threshold as null with the reason, so that loading it
+/// fails loudly instead of applying Hertz values. A category whose mapping was computed but mapped
+/// no trial is left out of `objects` (the twin keeps the catalog's values for it) and listed under
+/// `not_mapped` with notMappedReason: one unusable trial of a new category no longer makes the
+/// whole overlay unloadable.
 std::string formatCatalogOverlay(const CalibrationModel& model, const std::map<std::string, TwinCatalogValues>& twin);
 void writeCatalogOverlay(const std::string& path, const CalibrationModel& model,
                          const std::map<std::string, TwinCatalogValues>& twin);

@@ -94,12 +94,19 @@ std::vector<std::string> applyCatalogOverlayText(ObjectCatalog& catalog, const s
   const YAML::Node raw = parseYamlText(yaml_text, origin);
   if (!raw.IsMap()) throw InputError(origin, "", "expected a map with format and objects (a twin-catalog-overlay-v1 file)");
   const ConfigNode root(raw, origin, "");
-  root.allowOnly({"format", "objects", "materials"});
+  // not_mapped: categories whose trials could not be mapped, with the reason (reference only).
+  root.allowOnly({"format", "objects", "materials", "not_mapped"});
   if (root.text("format") != kFormat)
     root.fail("format", std::string("expected '") + kFormat + "', found '" + root.text("format") + "'");
   const ConfigNode objects = root.map("objects");
   const YAML::Node raw_objects = raw["objects"];
-  if (raw_objects.size() == 0) root.fail("objects", "expected at least one category");
+  if (raw_objects.size() == 0) {
+    std::string why = "expected at least one category";
+    if (const YAML::Node listed = raw["not_mapped"]; listed.IsDefined() && listed.IsMap())
+      for (const auto& kv : listed)
+        why += "; " + kv.first.as<std::string>() + " was not mapped: " + (kv.second.IsScalar() ? kv.second.Scalar() : "");
+    root.fail("objects", why);
+  }
   // Work on a copy: an error half-way must leave the caller's catalog as it was.
   ObjectCatalog out = catalog;
   std::vector<std::string> changed;

@@ -94,7 +94,10 @@ std::map<std::string, TwinCatalogValues> mapModelToTwin(const CalibrationModel& 
     for (const SqueezeTrial& t : trials)
       if (t.category == name) list.push_back(&t);
     const TwinCatalogValues v = mapCategoryToTwin(category, list);
-    if (progress) {
+    if (progress && v.youngs_modulus_Pa.n == 0) {
+      *progress << name << ": not mapped, left out of the overlay: " << notMappedReason(v, static_cast<int>(list.size()))
+                << "\n" << std::flush;
+    } else if (progress) {
       char buf[300];
       std::snprintf(buf, sizeof buf,
                     "%s: twin reference squeeze E = %.3g Pa to %.2f mm (%d nodes, %d substeps, %.1f s): E_twin %.3g Pa "

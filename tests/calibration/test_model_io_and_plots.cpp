@@ -88,6 +88,30 @@ TEST(CatalogOverlay, CarriesValuesAndSources) {
   EXPECT_TRUE(bare["damage"]["contact_pressure_kPa"]["value"].IsNull());
 }
 
+// One unusable trial of a new category (a single row) made `fit` write that category with null
+// twin values, and the twin then refused the whole overlay, the good categories with it. A category
+// whose mapping was computed but mapped nothing is now left out and listed with the reason.
+TEST(CatalogOverlay, ACategoryThatMappedNoTrialIsLeftOutWithItsReason) {
+  const synthetic::Population pop = synthetic::makePopulation(10, 13, "overlay");
+  const cal::CalibrationModel model = cal::fitCalibrationModel(pop.trials, {}, cal::CalibrateOptions{});
+  cal::TwinCatalogValues none;  // the mapping ran, no trial mapped
+  none.trials_failed = 3;
+  none.trials_beyond_cap = 7;
+  const YAML::Node n = YAML::Load(cal::formatCatalogOverlay(model, {{"synthetic", none}}));
+  EXPECT_FALSE(n["objects"]["synthetic"].IsDefined());
+  const int trials = model.categories.at("synthetic").trials;
+  ASSERT_GT(trials, 0);
+  EXPECT_EQ(n["not_mapped"]["synthetic"].as<std::string>(),
+            "none of its " + std::to_string(trials) +
+                " trials could be mapped to the twin (fits failed: 3, beyond the set-up's closure cap: 7); the twin keeps "
+                "the catalog's values");
+  // A mapped category has no not_mapped entry.
+  cal::TwinCatalogValues tv;
+  tv.youngs_modulus_Pa = cal::summarize({1.2e5});
+  tv.bruise_pressure_kPa = cal::summarize({31});
+  EXPECT_FALSE(YAML::Load(cal::formatCatalogOverlay(model, {{"synthetic", tv}}))["not_mapped"].IsDefined());
+}
+
 TEST(PngPlot, NiceTicksAndGlyphs) {
   const auto t = cal::niceTicks(0.0, 9.7, 5);
   ASSERT_GE(t.size(), 4u);

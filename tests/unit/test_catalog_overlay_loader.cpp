@@ -90,6 +90,18 @@ TEST(CatalogOverlay, ReplacesModulusRangeAndThresholdOfListedCategoriesOnly) {
   EXPECT_DOUBLE_EQ(nominalObjectInstance(kiwi).material.youngs_modulus_Pa, 2.1e5);
 }
 
+// `fit` lists a category whose trials could not be mapped under not_mapped (reference only) and
+// leaves it out of objects; the categories it did map still load.
+TEST(CatalogOverlay, NotMappedCategoriesAreSkippedAndNamedWhenNothingElseIsThere) {
+  ObjectCatalog c = baseCatalog();
+  const std::string listed = "not_mapped:\n  tomato: none of its 1 trials could be mapped to the twin\n";
+  EXPECT_EQ(applyCatalogOverlayText(c, overlay() + listed, "ovl.yaml"), std::vector<std::string>{"kiwi"});
+  EXPECT_DOUBLE_EQ(c.find("kiwi").nominal.youngs_modulus_Pa, 2.1e5);
+  EXPECT_EQ(c.find("tomato").nominal.youngs_modulus_Pa, baseCatalog().find("tomato").nominal.youngs_modulus_Pa);
+  expectRefused("format: twin-catalog-overlay-v1\nobjects: {}\n" + listed, "objects",
+                "at least one category; tomato was not mapped: none of its 1 trials could be mapped to the twin");
+}
+
 TEST(CatalogOverlay, WithoutPercentilesTheCatalogSpreadFollowsTheNominal) {
   ObjectCatalog c = baseCatalog();
   applyCatalogOverlayText(c,
