@@ -38,6 +38,7 @@ void emitTwinReference(YAML::Emitter& out, const TwinCatalogValues& t) {
 std::string notMappedReason(const TwinCatalogValues& v, int trials) {
   return "none of its " + std::to_string(trials) + " trials could be mapped to the twin (fits failed: " +
          std::to_string(v.trials_failed) + ", beyond the set-up's closure cap: " + std::to_string(v.trials_beyond_cap) +
+         ", values outside what the twin accepts: " + std::to_string(v.trials_implausible) +
          "); the twin keeps the catalog's values";
 }
 
@@ -75,7 +76,8 @@ std::string formatCatalogOverlay(const CalibrationModel& model, const std::map<s
       out << YAML::Key << "twin_over_hertz_median" << YAML::Value << t->twin_over_hertz_E.median;
       out << YAML::Key << "trials_not_mapped" << YAML::Value << YAML::Flow << YAML::BeginMap;
       out << YAML::Key << "beyond_closure_cap" << YAML::Value << t->trials_beyond_cap;
-      out << YAML::Key << "fit_failed" << YAML::Value << t->trials_failed << YAML::EndMap;
+      out << YAML::Key << "fit_failed" << YAML::Value << t->trials_failed;
+      out << YAML::Key << "outside_twin_range" << YAML::Value << t->trials_implausible << YAML::EndMap;
       emitTwinReference(out, *t);
     } else {
       out << YAML::Key << "value" << YAML::Value << YAML::Null;

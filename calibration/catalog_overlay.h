@@ -25,6 +25,7 @@ struct TwinCatalogValues {
   Distribution twin_over_hertz_E;      ///< E_twin / E_hertz per trial
   int trials_beyond_cap = 0;           ///< not mapped: needed more closure than the set-up simulates
   int trials_failed = 0;               ///< not mapped: the Hertz or the twin-law fit failed
+  int trials_implausible = 0;          ///< not mapped: E_twin or the bruise pressure outside what the twin accepts
   double radius_mm = 0, poisson_ratio = 0;
   double reference_E_Pa = 0;           ///< modulus of the noise-free reference squeeze (no trial's)
   double reference_closure_mm = 0;
@@ -34,7 +35,8 @@ struct TwinCatalogValues {
 };
 
 /// Why a category with `trials` trials has no twin values (v.youngs_modulus_Pa.n == 0): "none of its
-/// 1 trials could be mapped to the twin (fits failed: 1, beyond the set-up's closure cap: 0); ...".
+/// 1 trials could be mapped to the twin (fits failed: 1, beyond the set-up's closure cap: 0, values
+/// outside what the twin accepts: 0); ...".
 std::string notMappedReason(const TwinCatalogValues& v, int trials);
 
 /// The overlay text. A category missing from `twin` (no mapping computed: `fit --no-twin-mapping`)

@@ -12,8 +12,8 @@ namespace {
 constexpr const char* kFormat = "twin-catalog-overlay-v1";
 constexpr const char* kBasis = "twin_contact_law";
 // The catalog's own bounds (sim/object_catalog.cpp): an overlay may not set what the catalog rejects.
-constexpr double kMaxModulus_Pa = 1e10, kMinModulus_Pa = 100;
-constexpr double kMaxPressure_kPa = 1e4, kMaxOtherThreshold = 50;
+constexpr double kMaxModulus_Pa = kOverlayMaxModulus_Pa, kMinModulus_Pa = kOverlayMinModulus_Pa;
+constexpr double kMaxPressure_kPa = kOverlayMaxPressure_kPa, kMaxOtherThreshold = kOverlayMaxOtherThreshold;
 
 /// A number in (lo, hi] (lo = 0: "positive"). A null that the writer explained (a `reason` beside it)
 /// is reported with that reason: the value was not computed, not mistyped.

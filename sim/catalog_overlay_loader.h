@@ -21,6 +21,13 @@
 
 namespace twin {
 
+/// What an overlay may set (the catalog's own bounds, sim/object_catalog.cpp): E in
+/// [kOverlayMinModulus_Pa, kOverlayMaxModulus_Pa], a contact-pressure threshold in
+/// (0, kOverlayMaxPressure_kPa], any other threshold in (0, kOverlayMaxOtherThreshold]. The fit
+/// (calibration/twin/twin_catalog_mapping.h) leaves out trials whose values fall outside.
+inline constexpr double kOverlayMinModulus_Pa = 100, kOverlayMaxModulus_Pa = 1e10;
+inline constexpr double kOverlayMaxPressure_kPa = 1e4, kOverlayMaxOtherThreshold = 50;
+
 /// Applies the overlay file at `path`; returns the names of the categories it changed.
 std::vector<std::string> applyCatalogOverlay(ObjectCatalog& catalog, const std::string& path);
 /// The same from YAML text; `origin` names it in errors.

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 
 #include "calibration/calibration_pipeline.h"
 #include "calibration/stiffness_fit.h"
 #include "calibration/twin/twin_contact_law.h"
 #include "calibration/twin/twin_squeeze_setup.h"
 #include "core/error.h"
+#include "sim/catalog_overlay_loader.h"
 
 namespace twin::calibration {
 namespace {
@@ -36,13 +38,16 @@ TwinCatalogValues mapCategoryToTwin(const CategoryModel& category, const std::ve
   std::vector<LoadingCurve> curves;
   const double cap_mm = maxCalibrationClosure_mm(g);
   double need_mm = 0;
+  int beyond_cap = 0, no_closure = 0;  // by the Hertz fit's preload, for when no trial is left to squeeze
   for (std::size_t i = 0; i < trials.size(); ++i) {
     const bool same = reuse && category.curve_fits[i].file == trials[i]->file;
     hertz.push_back(same ? category.curve_fits[i] : fitTrialCurves(*trials[i], g));
     curves.push_back(objectLoadingCurve(loadingUntilRupture(*trials[i])));
     if (!hertz.back().hertz_sphere.ok) continue;
     const double need = maxOf(curves.back().compression_mm) + hertz.back().hertz_sphere.preload_mm;
-    if (need <= cap_mm) need_mm = std::max(need_mm, need);
+    if (need > cap_mm) ++beyond_cap;
+    else if (need <= 0) ++no_closure;
+    else need_mm = std::max(need_mm, need);
   }
   TwinCatalogValues out;
   out.radius_mm = g.object_radius_mm;
@@ -51,7 +56,11 @@ TwinCatalogValues mapCategoryToTwin(const CategoryModel& category, const std::ve
   out.trials_failed = static_cast<int>(std::count_if(hertz.begin(), hertz.end(), [](const TrialCurveFits& f) {
     return !f.hertz_sphere.ok;
   }));
-  if (need_mm <= 0) return out;  // nothing to map: every fit failed
+  if (need_mm <= 0) {  // nothing to squeeze for: every trial failed its fit, needs too much closure or none
+    out.trials_beyond_cap = beyond_cap;
+    out.trials_failed += no_closure;
+    return out;
+  }
 
   out.reference_closure_mm = referenceClosure_mm(need_mm, g);
   const SphereSqueezeSpec spec = twinCalibrationSqueeze(g, reference_E_Pa, out.reference_closure_mm);
@@ -75,9 +84,20 @@ TwinCatalogValues mapCategoryToTwin(const CategoryModel& category, const std::ve
       ++out.trials_beyond_cap;
       continue;
     }
+    // A value the twin would refuse to load (a step in the force that fits E = 39 Pa, a bruise
+    // pressure of 0) is not a property of the object: the trial is counted, not mapped.
+    const double p_kPa = trials[i]->rupture_force_N
+                             ? law.peakPressure_kPa_at(*trials[i]->rupture_force_N, fit.youngs_modulus_Pa)
+                             : std::numeric_limits<double>::quiet_NaN();
+    const bool E_ok = fit.youngs_modulus_Pa >= kOverlayMinModulus_Pa && fit.youngs_modulus_Pa <= kOverlayMaxModulus_Pa;
+    const bool p_ok = !trials[i]->rupture_force_N || (p_kPa > 0 && p_kPa <= kOverlayMaxPressure_kPa);
+    if (!E_ok || !p_ok) {
+      ++out.trials_implausible;
+      continue;
+    }
     E.push_back(fit.youngs_modulus_Pa);
     ratio.push_back(fit.youngs_modulus_Pa / hertz[i].youngs_modulus_Pa);
-    if (trials[i]->rupture_force_N) pressure.push_back(law.peakPressure_kPa_at(*trials[i]->rupture_force_N, fit.youngs_modulus_Pa));
+    if (trials[i]->rupture_force_N) pressure.push_back(p_kPa);
   }
   out.youngs_modulus_Pa = summarize(E);
   out.bruise_pressure_kPa = summarize(pressure);

@@ -11,6 +11,7 @@
 #include "calibration/calibration_pipeline.h"
 #include "calibration/catalog_overlay.h"
 #include "calibration/fruit_trial_reader.h"
+#include "calibration/trial_log_format.h"
 #include "calibration/twin/twin_catalog_mapping.h"
 #include "cli_fixture.h"
 #include "sim/catalog_overlay_loader.h"
@@ -65,4 +66,34 @@ TEST_F(RealData, KiwiOverlayFromTheFitIsWhatTheCatalogAndTheScenarioObjectUse) {
   const twin::ResolvedObject object = twin::resolveObject(twin::loadScenario(scenario));
   EXPECT_DOUBLE_EQ(object.material.youngs_modulus_Pa, E_file);
   EXPECT_DOUBLE_EQ(*object.damage_thresholds[twin::DamageCriterion::contact_pressure_kPa], kPa_file);
+}
+
+// A trial whose curve fits an object the twin cannot hold (a force step from 0 to 9999 N fits
+// E_twin = 39 Pa, measured 2026-12-14, below the 100 Pa an overlay may set) is counted, not mapped;
+// so is a trial of one row, whose fits fail. Before, such values went into the overlay and the twin
+// refused the whole file. No real data needed: one reference squeeze, for the stepped trial.
+TEST(TwinMapping, TrialsTheTwinCouldNotLoadAreCountedNotMapped) {
+  std::string step = "# format: rig-export-v1\n# category: tomato\n# outcome: ruptured\n# rupture_force_N: 4.2\n"
+                     "t_s,gripper_aperture_mm,gelsight_force_N\n";
+  for (int i = 0; i < 200; ++i)
+    step += std::to_string(0.02 * i) + "," + std::to_string(60 - 0.1 * i) + "," + (i < 100 ? "0" : "9999") + "\n";
+  const std::string one_row = "# format: rig-export-v1\n# category: peach\n# outcome: ruptured\n# rupture_force_N: 4.2\n"
+                              "t_s,gripper_aperture_mm,gelsight_force_N\n0,60,0\n";
+  const std::vector<cal::SqueezeTrial> trials = {cal::parseRigExportLog(step, "step.csv"),
+                                                 cal::parseRigExportLog(one_row, "one_row.csv")};
+  const cal::CalibrationModel model = cal::fitCalibrationModel(trials, {}, cal::CalibrateOptions{});
+  const auto mapped = cal::mapModelToTwin(model, trials, nullptr);
+  const cal::TwinCatalogValues& tomato = mapped.at("tomato");
+  EXPECT_EQ(tomato.youngs_modulus_Pa.n, 0);
+  EXPECT_EQ(tomato.trials_implausible, 1);
+  EXPECT_EQ(tomato.trials_failed, 0);
+  const cal::TwinCatalogValues& peach = mapped.at("peach");
+  EXPECT_EQ(peach.youngs_modulus_Pa.n, 0);
+  EXPECT_EQ(peach.trials_failed, 1);
+  // Neither reaches the overlay's objects; both are listed with their reasons.
+  const YAML::Node overlay = YAML::Load(cal::formatCatalogOverlay(model, mapped));
+  EXPECT_EQ(overlay["objects"].size(), 0u);
+  EXPECT_NE(overlay["not_mapped"]["tomato"].as<std::string>().find("values outside what the twin accepts: 1"),
+            std::string::npos);
+  EXPECT_NE(overlay["not_mapped"]["peach"].as<std::string>().find("fits failed: 1"), std::string::npos);
 }
