@@ -97,14 +97,15 @@ TEST(CatalogOverlay, ACategoryThatMappedNoTrialIsLeftOutWithItsReason) {
   cal::TwinCatalogValues none;  // the mapping ran, no trial mapped
   none.trials_failed = 3;
   none.trials_beyond_cap = 7;
+  none.trials_implausible = 2;
   const YAML::Node n = YAML::Load(cal::formatCatalogOverlay(model, {{"synthetic", none}}));
   EXPECT_FALSE(n["objects"]["synthetic"].IsDefined());
   const int trials = model.categories.at("synthetic").trials;
   ASSERT_GT(trials, 0);
   EXPECT_EQ(n["not_mapped"]["synthetic"].as<std::string>(),
             "none of its " + std::to_string(trials) +
-                " trials could be mapped to the twin (fits failed: 3, beyond the set-up's closure cap: 7); the twin keeps "
-                "the catalog's values");
+                " trials could be mapped to the twin (fits failed: 3, beyond the set-up's closure cap: 7, values outside "
+                "what the twin accepts: 2); the twin keeps the catalog's values");
   // A mapped category has no not_mapped entry.
   cal::TwinCatalogValues tv;
   tv.youngs_modulus_Pa = cal::summarize({1.2e5});
