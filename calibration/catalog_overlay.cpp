@@ -59,10 +59,9 @@ std::string formatCatalogOverlay(const CalibrationModel& model, const std::map<s
       not_mapped[name] = notMappedReason(*t, c.trials);
       continue;
     }
-    const char* no_twin = t == nullptr ? "twin mapping not computed (`twin calibrate fit --no-twin-mapping`); the Hertz "
-                                         "values below are not what the twin needs"
-                                       : "no twin mapping for this category (no trial could be fitted against the twin's "
-                                         "law); the Hertz values below are not what the twin needs";
+    // Past the skip above a category is either mapped (twin_ok) or not computed at all (t == nullptr).
+    const char* no_twin = "twin mapping not computed (`twin calibrate fit --no-twin-mapping`); the Hertz values "
+                          "below are not what the twin needs";
     out << YAML::Key << name << YAML::Value << YAML::BeginMap;
     // What the twin loads: E through the twin's own law, for the set-up named in twin_reference.
     out << YAML::Key << "youngs_modulus_Pa" << YAML::Value << YAML::BeginMap;

@@ -11,9 +11,6 @@ namespace {
 
 constexpr const char* kFormat = "twin-catalog-overlay-v1";
 constexpr const char* kBasis = "twin_contact_law";
-// The catalog's own bounds (sim/object_catalog.cpp): an overlay may not set what the catalog rejects.
-constexpr double kMaxModulus_Pa = kOverlayMaxModulus_Pa, kMinModulus_Pa = kOverlayMinModulus_Pa;
-constexpr double kMaxPressure_kPa = kOverlayMaxPressure_kPa, kMaxOtherThreshold = kOverlayMaxOtherThreshold;
 
 /// A number in (lo, hi] (lo = 0: "positive"). A null that the writer explained (a `reason` beside it)
 /// is reported with that reason: the value was not computed, not mistyped.
@@ -34,15 +31,15 @@ void applyModulus(const ConfigNode& obj, const YAML::Node& raw, CategorySpec& sp
   const YAML::Node re = raw["youngs_modulus_Pa"];
   e.allowOnly({"value", "p10", "p90", "trials", "basis", "method", "twin_over_hertz_median", "trials_not_mapped",
                "twin_reference", "source", "reason"});
-  const double value = positiveNumber(e, re, "value", kMinModulus_Pa, kMaxModulus_Pa);
+  const double value = positiveNumber(e, re, "value", kOverlayMinModulus_Pa, kOverlayMaxModulus_Pa);
   // Checked after the value, so that a null value reports the writer's reason first.
   if (e.text("basis", "") != kBasis)
     e.fail("basis", std::string("expected '") + kBasis + "' (E mapped through the twin's own contact law), found '" +
                         e.text("basis", "") + "'; an overlay without it predates the twin mapping: re-run `twin calibrate fit`");
   VariedValue& v = spec.variation.youngs_modulus_Pa;
   if (e.has("p10") || e.has("p90")) {
-    const double p10 = positiveNumber(e, re, "p10", kMinModulus_Pa, kMaxModulus_Pa);
-    const double p90 = positiveNumber(e, re, "p90", kMinModulus_Pa, kMaxModulus_Pa);
+    const double p10 = positiveNumber(e, re, "p10", kOverlayMinModulus_Pa, kOverlayMaxModulus_Pa);
+    const double p90 = positiveNumber(e, re, "p90", kOverlayMinModulus_Pa, kOverlayMaxModulus_Pa);
     if (!(p10 <= value && value <= p90)) e.fail("value", "expected p10 <= value <= p90, found " + numberForMessage(p10) + ", " + numberForMessage(value) + ", " + numberForMessage(p90));
     v.range = {p10, p90};
   } else {
@@ -76,7 +73,7 @@ void applyDamage(const ConfigNode& d, const YAML::Node& raw, CategorySpec& spec,
       d.fail(key, "unknown key; allowed keys here are {" + list + "}");
     }
     if (!ruleAllows(spec.damage_rule, *c)) d.fail(key, "is not a criterion of the category's rule '" + rule + "'");
-    const double hi = *c == DamageCriterion::contact_pressure_kPa ? kMaxPressure_kPa : kMaxOtherThreshold;
+    const double hi = *c == DamageCriterion::contact_pressure_kPa ? kOverlayMaxPressure_kPa : kOverlayMaxOtherThreshold;
     if (kv.second.IsMap()) {
       const ConfigNode t = d.map(key);
       t.allowOnly({"value", "p10", "p90", "trials", "method", "reason"});
