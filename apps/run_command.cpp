@@ -149,8 +149,9 @@ int run(const RunOptions& o) {
     std::filesystem::rename(trace_tmp, dir / "trace.csv");
     writeAtomically(dir / "summary.json", s.toJson());
     std::cerr << "twin run: success=" << (s.success ? "true" : "false") << (s.sim_failure ? " SIMULATION FAILURE" : "")
-              << (s.failure_reason.empty() ? "" : " (" + s.failure_reason + ")") << ", lift " << s.lift_height_m
-              << " m, slip " << (std::isnan(s.slip_m) ? std::string("not measured") : numberForMessage(s.slip_m * 1e3) + " mm")
+              << (s.failure_reason.empty() ? "" : " (" + s.failure_reason + ")") << ", lift "
+              << (std::isnan(s.lift_height_m) ? std::string("not measured") : numberForMessage(s.lift_height_m) + " m")
+              << ", slip " << (std::isnan(s.slip_m) ? std::string("not measured") : numberForMessage(s.slip_m * 1e3) + " mm")
               << ", real-time factor " << s.real_time_factor << "; wrote "
               << (dir / "summary.json").string() << " and trace.csv" << std::endl;
     return s.sim_failure ? 3 : 0;

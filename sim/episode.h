@@ -17,7 +17,7 @@ struct EpisodeSummary {
   double sim_time_s = 0;
   double wall_time_s = 0;         ///< not part of the trace: it varies run to run
   double real_time_factor = 0;    ///< sim_time_s / wall_time_s
-  double lift_height_m = 0;       ///< rise of the object's centre of mass at the end of the hold
+  double lift_height_m = 0;       ///< rise of the object's centre of mass at the end of the hold (NaN: never held)
   double slip_m = 0;              ///< largest motion of the object in the tcp frame during the hold (NaN: never held)
   double peak_contact_pressure_kPa = 0;
   double mean_contact_pressure_kPa = 0;  ///< pad normal force over contact patch area, averaged over the hold

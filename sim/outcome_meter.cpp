@@ -61,7 +61,8 @@ void OutcomeMeter::finish(const GraspPlan& plan, const ResolvedObject& object, E
   sum.max_von_mises_kPa = acc_.max_von_mises_kPa;
   // Slip is measured over the hold: a trial that never reached it has none (NaN, null in the summary).
   sum.slip_m = hold_started_ ? acc_.slip_m : std::numeric_limits<double>::quiet_NaN();
-  sum.lift_height_m = acc_.lift_height_m;
+  // So is the lift, its rise at the end of the hold: 0 would read as "not lifted".
+  sum.lift_height_m = hold_started_ ? acc_.lift_height_m : std::numeric_limits<double>::quiet_NaN();
   if (hold_samples_ > 0) {
     sum.mean_contact_pressure_kPa = pressure_sum_ / hold_samples_;
     sum.mean_grip_force_N = grip_sum_ / hold_samples_;

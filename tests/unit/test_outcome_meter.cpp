@@ -3,6 +3,8 @@
 // tells the runner to stop at either).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "sim/grasp_scene.h"
 #include "sim/outcome_meter.h"
 
@@ -15,6 +17,9 @@ TEST(OutcomeMeter, AFallOffTheTableIsAddedToTheFailuresReason) {
   OutcomeMeter(0.03).finish(plan, object, plain);
   EXPECT_FALSE(plain.success);
   EXPECT_EQ(plain.failure_reason, "never reached the hold");
+  // Nothing was lifted or slipped in a hold that never came: not measured (NaN, null), not 0.
+  EXPECT_TRUE(std::isnan(plain.lift_height_m));
+  EXPECT_TRUE(std::isnan(plain.slip_m));
   OutcomeMeter meter(0.03);
   EXPECT_FALSE(meter.endsTrial({}, 6.9085, fell));  // a healthy step
   EXPECT_TRUE(meter.endsTrial({"", true}, 6.909, fell));
