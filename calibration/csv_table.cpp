@@ -84,6 +84,12 @@ TextTable parseTextCsv(const std::string& text, const std::string& origin, char 
         const auto colon = t.find(':');
         if (colon != std::string::npos) {
           const std::string key = trim(t.substr(1, colon - 1));
+          // As with a column named twice, a key given twice would let the last line silently win
+          // (a trial labelled tomato and then kiwi trains kiwi).
+          if (auto seen = table.metadata_line.find(key); seen != table.metadata_line.end())
+            throw InputError(origin, key, "line " + std::to_string(line_no) + ": '# " + key + ":' is given twice (lines " +
+                                              std::to_string(seen->second) + " and " + std::to_string(line_no) +
+                                              "); expected each metadata key once");
           table.metadata[key] = trim(t.substr(colon + 1));
           table.metadata_line[key] = line_no;
         }

@@ -188,6 +188,15 @@ TEST(TwinTrialLog, MalformedFilesAreReported) {
   bad_outcome.replace(bad_outcome.find("ruptured"), 8, "squashed");
   m = errorOf([&] { cal::parseTwinTrialLog(bad_outcome, "w.csv"); });
   EXPECT_NE(m.find("line 3: expected ruptured, intact or unknown, found 'squashed'"), std::string::npos) << m;
+  // A metadata key given twice: the second category must not silently win over the first.
+  std::string two_categories = text;
+  const auto cat = two_categories.find("# category:");
+  two_categories.insert(two_categories.find('\n', cat) + 1, "# category: kiwi\n");
+  m = errorOf([&] { cal::parseTwinTrialLog(two_categories, "v.csv"); });
+  EXPECT_NE(m.find("v.csv"), std::string::npos) << m;
+  EXPECT_NE(m.find("line 3: '# category:' is given twice (lines 2 and 3); expected each metadata key once"),
+            std::string::npos)
+      << m;
 }
 
 TEST(RigExportLog, ReadsGelSightForceAndRejectsMissingForce) {
