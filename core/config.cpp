@@ -14,7 +14,16 @@ namespace {
 
 std::string describe(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsScalar()) {
+    // A file that is not YAML at all (a CSV given as a model) parses as one long scalar: quote
+    // its start only, cut at a character boundary, so that the error stays a line.
+    constexpr std::size_t kMaxQuoted = 60;
+    const std::string& s = n.Scalar();
+    if (s.size() <= kMaxQuoted) return "'" + s + "'";
+    std::size_t cut = kMaxQuoted;
+    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
+    return "'" + s.substr(0, cut) + "...' (" + std::to_string(s.size()) + " characters)";
+  }
   if (n.IsSequence()) return "a list";
   return "a map";
 }

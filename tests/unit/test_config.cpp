@@ -92,6 +92,24 @@ TEST(Config, FolderAndEmptyFileAreRefusedWithTheirName) {
   EXPECT_EQ(loadFileError(dir + "/ok.yaml"), "");
 }
 
+// A CSV passed where a YAML file belongs parses as one scalar of the whole file: the error quotes
+// its start, not every row.
+TEST(Config, AFileThatIsNotSettingsIsQuotedByItsStartOnly) {
+  const std::string dir = ::testing::TempDir() + "twin_config_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/trial.csv";
+  {
+    std::ofstream out(path);
+    out << "t_s,force_N,position_mm\n";
+    for (int i = 0; i < 500; ++i) out << i * 0.01 << ",1.5,42.7\n";
+  }
+  const std::string m = loadFileError(path);
+  EXPECT_NE(m.find(path), std::string::npos) << m;
+  EXPECT_NE(m.find("expected a map of settings, found 't_s,force_N,position_mm"), std::string::npos) << m;
+  EXPECT_NE(m.find("...' ("), std::string::npos) << m;
+  EXPECT_LT(m.size(), 300u) << m;
+}
+
 // YAML forbids a key twice in one map; yaml-cpp would keep both and read the first.
 TEST(Config, KeyGivenTwiceIsAnError) {
   auto c = ConfigNode::loadString("grasp:\n  hold_s: 2.0\n  lift_s: 1\n  hold_s: 3.0\n", "scn.yaml");
