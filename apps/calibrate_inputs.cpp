@@ -83,7 +83,7 @@ std::map<std::string, double> untilForces(const CalibrateArgs& a, const std::vec
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);
     if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v) || !(v >= 0.01 && v <= 1e4))
-      throw InputError("--until-force", name, "expected a force in [0.01, 10000] N, found '" + text + "'");
+      throw InputError("--until-force", name, "expected a force in [0.01, 10000] N, found " + textForMessage(text));
     if (!out.count(name)) throw InputError("--until-force", name, "no trials of this category in the data");
     if (!given.insert(name).second)
       throw InputError("--until-force", name, "given twice; expected each category once, e.g. kiwi=1,banana=4.5");

@@ -126,7 +126,7 @@ void writeCalibrationModel(const std::string& path, const CalibrationModel& mode
 CalibrationModel parseCalibrationModel(const std::string& text, const std::string& origin) {
   const ConfigNode root = ConfigNode::loadString(text, origin);
   if (root.text("format") != "twin-calibration-model-v1") {
-    root.fail("format", "expected 'twin-calibration-model-v1', found '" + root.text("format") + "'");
+    root.fail("format", "expected 'twin-calibration-model-v1', found " + textForMessage(root.text("format")));
   }
   CalibrationModel model;
   model.data_source = root.text("data_source", "");

@@ -146,7 +146,7 @@ double parseNumberCell(const std::string& file, int line, int column_index, cons
   char* end = nullptr;
   const double v = std::strtod(cell.c_str(), &end);
   if (end == cell.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
-    throw InputError(file, column_name, where + ": expected a finite number, found '" + cell + "'");
+    throw InputError(file, column_name, where + ": expected a finite number, found " + textForMessage(cell));
   }
   return v;
 }

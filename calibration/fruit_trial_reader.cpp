@@ -37,7 +37,8 @@ std::vector<FruitTrialIndexEntry> readFruitTrialIndex(const std::string& path) {
     const double samples = numbers.column("samples")[r];
     if (samples < 1 || samples != std::floor(samples)) {
       throw InputError(path, "samples", "line " + std::to_string(e.line) + ", column " + std::to_string(samples_col + 1) +
-                                            ": expected a positive whole number, found '" + table.rows[r][samples_col] + "'");
+                                            ": expected a positive whole number, found " +
+                                                textForMessage(table.rows[r][samples_col]));
     }
     e.samples = static_cast<long>(samples);
     if (e.file.empty() || e.fruit.empty()) {

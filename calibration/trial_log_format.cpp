@@ -30,7 +30,8 @@ void requireFormat(const NumericTable& t, const std::string& expected) {
   auto it = t.metadata.find("format");
   if (it == t.metadata.end()) throw InputError(t.file, "format", "expected a line '# format: " + expected + "' before the header");
   if (it->second != expected)
-    throw InputError(t.file, "format", where(t, "format") + ": expected '" + expected + "', found '" + it->second + "'");
+    throw InputError(t.file, "format",
+                     where(t, "format") + ": expected '" + expected + "', found " + textForMessage(it->second));
 }
 
 /// Metadata shared by both formats: category, outcome, rupture force, pad compliance.
@@ -42,7 +43,8 @@ void readCommonMetadata(const NumericTable& t, SqueezeTrial& trial) {
   auto out = t.metadata.find("outcome");
   if (out != t.metadata.end()) {
     if (out->second != "ruptured" && out->second != "intact" && out->second != "unknown")
-      throw InputError(t.file, "outcome", where(t, "outcome") + ": expected ruptured, intact or unknown, found '" + out->second + "'");
+      throw InputError(t.file, "outcome",
+                       where(t, "outcome") + ": expected ruptured, intact or unknown, found " + textForMessage(out->second));
     trial.outcome = out->second;
   }
   if (t.metadata.count("rupture_force_N")) {
@@ -143,7 +145,8 @@ SqueezeTrial parseTwinTrialLog(const std::string& text, const std::string& origi
   auto src = t.metadata.find("squeeze_force");
   const std::string source = src == t.metadata.end() ? "tactile" : src->second;
   if (source != "tactile" && source != "gripper")
-    throw InputError(origin, "squeeze_force", where(t, "squeeze_force") + ": expected tactile or gripper, found '" + source + "'");
+    throw InputError(origin, "squeeze_force",
+                     where(t, "squeeze_force") + ": expected tactile or gripper, found " + textForMessage(source));
   trial.force_N = t.column(source == "tactile" ? "tactile_force_N" : "gripper_force_N");
   if (t.has("goal_force_N")) trial.goal_force_N = t.column("goal_force_N");
   return trial;
@@ -195,7 +198,8 @@ SqueezeTrial readAnyTrialFile(const std::string& path, const std::string& catego
   }
   if (!category.empty() && !isFruitSqueezeFruit(category)) {
     throw InputError(path, "category", "a fruit-squeeze file (no '# format:' line) is read with the pads of its fruit; "
-                                       "expected " + std::string(kFruitSqueezeFruitNames) + ", found '" + category + "'");
+                                       "expected " + std::string(kFruitSqueezeFruitNames) + ", found " +
+                                       textForMessage(category));
   }
   return readFruitSqueezeTrial(path, category);
 }

@@ -39,7 +39,7 @@ template <typename E>
 E parseOrThrow(const std::string& text, bool (*parse)(const std::string&, E*), const std::string& choices,
                const std::string& file, const std::string& field) {
   E e{};
-  if (!parse(text, &e)) throw InputError(file, field, "expected one of " + choices + ", found '" + text + "'");
+  if (!parse(text, &e)) throw InputError(file, field, "expected one of " + choices + ", found " + textForMessage(text));
   return e;
 }
 
@@ -100,7 +100,8 @@ void SemanticPriorTable::applyAnnotationsText(const std::string& yaml_text, cons
   const ConfigNode root = ConfigNode::loadString(yaml_text, origin);
   root.allowOnly({"format", "source", "categories"});
   const std::string format = root.text("format");
-  if (format != "twin-semantic-annotations-v1") root.fail("format", "expected 'twin-semantic-annotations-v1', found '" + format + "'");
+  if (format != "twin-semantic-annotations-v1")
+    root.fail("format", "expected 'twin-semantic-annotations-v1', found " + textForMessage(format));
   for (const ConfigNode& c : root.sequence("categories")) {
     c.allowOnly({"name", "class", "tolerance", "region", "youngs_modulus_Pa", "friction", "density_kg_m3",
                  "contact_pressure_kPa", "embedding", "note"});

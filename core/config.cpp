@@ -14,16 +14,8 @@ namespace {
 
 std::string describe(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";
-  if (n.IsScalar()) {
-    // A file that is not YAML at all (a CSV given as a model) parses as one long scalar: quote
-    // its start only, cut at a character boundary, so that the error stays a line.
-    constexpr std::size_t kMaxQuoted = 60;
-    const std::string& s = n.Scalar();
-    if (s.size() <= kMaxQuoted) return "'" + s + "'";
-    std::size_t cut = kMaxQuoted;
-    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
-    return "'" + s.substr(0, cut) + "...' (" + std::to_string(s.size()) + " characters)";
-  }
+  // A file that is not YAML at all (a CSV given as a model) parses as one long scalar.
+  if (n.IsScalar()) return textForMessage(n.Scalar());
   if (n.IsSequence()) return "a list";
   return "a map";
 }
@@ -182,7 +174,7 @@ std::string ConfigNode::choice(const std::string& key, const std::string& fallba
     if (v == c) return v;
     list += (list.empty() ? "" : ", ") + std::string(c);
   }
-  fail(key, "expected one of {" + list + "}, found '" + v + "'");
+  fail(key, "expected one of {" + list + "}, found " + textForMessage(v));
 }
 
 std::vector<double> ConfigNode::vector(const std::string& key, std::size_t length) const {

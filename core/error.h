@@ -35,6 +35,17 @@ inline std::string numberForMessage(double v) {
   return s.str();
 }
 
+/// A text as a message quotes what was found: in quotes, and only its first 60 bytes (cut at a
+/// UTF-8 character boundary) with its length after them, so that a whole CSV read as one YAML
+/// scalar, or a 3 kB cell, still gives a one-line error.
+inline std::string textForMessage(const std::string& text) {
+  constexpr std::size_t kMaxQuoted = 60;
+  if (text.size() <= kMaxQuoted) return "'" + text + "'";
+  std::size_t cut = kMaxQuoted;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return "'" + text.substr(0, cut) + "...' (" + std::to_string(text.size()) + " characters)";
+}
+
 /// `e` with `file` named where it named none: code below the file readers (the grasp's IK, the
 /// mesh generators, the physics world) knows the field but not the file the value came from, and
 /// the command that loaded that file names it when the error reaches it.

@@ -34,8 +34,8 @@ void applyModulus(const ConfigNode& obj, const YAML::Node& raw, CategorySpec& sp
   const double value = positiveNumber(e, re, "value", kOverlayMinModulus_Pa, kOverlayMaxModulus_Pa);
   // Checked after the value, so that a null value reports the writer's reason first.
   if (e.text("basis", "") != kBasis)
-    e.fail("basis", std::string("expected '") + kBasis + "' (E mapped through the twin's own contact law), found '" +
-                        e.text("basis", "") + "'; an overlay without it predates the twin mapping: re-run `twin calibrate fit`");
+    e.fail("basis", std::string("expected '") + kBasis + "' (E mapped through the twin's own contact law), found " +
+                        textForMessage(e.text("basis", "")) + "; an overlay without it predates the twin mapping: re-run `twin calibrate fit`");
   VariedValue& v = spec.variation.youngs_modulus_Pa;
   if (e.has("p10") || e.has("p90")) {
     const double p10 = positiveNumber(e, re, "p10", kOverlayMinModulus_Pa, kOverlayMaxModulus_Pa);
@@ -57,7 +57,8 @@ void applyDamage(const ConfigNode& d, const YAML::Node& raw, CategorySpec& spec,
     const std::string key = kv.first.as<std::string>();
     if (key == "rule") {
       if (d.text("rule") != rule)
-        d.fail("rule", "the category uses rule '" + rule + "' in " + catalog_file + ", found '" + d.text("rule") + "'");
+        d.fail("rule", "the category uses rule '" + rule + "' in " + catalog_file + ", found " +
+                           textForMessage(d.text("rule")));
       continue;
     }
     // Reference data the twin does not apply (the Hertz and force views of the same labels).
@@ -94,7 +95,7 @@ std::vector<std::string> applyCatalogOverlayText(ObjectCatalog& catalog, const s
   // not_mapped: categories whose trials could not be mapped, with the reason (reference only).
   root.allowOnly({"format", "objects", "materials", "not_mapped"});
   if (root.text("format") != kFormat)
-    root.fail("format", std::string("expected '") + kFormat + "', found '" + root.text("format") + "'");
+    root.fail("format", std::string("expected '") + kFormat + "', found " + textForMessage(root.text("format")));
   const ConfigNode objects = root.map("objects");
   const YAML::Node raw_objects = raw["objects"];
   if (raw_objects.size() == 0) {

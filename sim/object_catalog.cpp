@@ -33,7 +33,7 @@ Enum parseEnum(const ConfigNode& node, const std::string& key, const char* const
     if (v == names[i]) return static_cast<Enum>(i);
     list += (i ? ", " : "") + std::string(names[i]);
   }
-  node.fail(key, "expected one of {" + list + "}, found '" + v + "'");
+  node.fail(key, "expected one of {" + list + "}, found " + textForMessage(v));
 }
 
 Range parseRange(const ConfigNode& node, const std::string& key, Range fallback, double lo, double hi) {
@@ -136,7 +136,8 @@ DamageThresholds parseDamage(const ConfigNode& d, DamageRule expected, DamageRul
   rule = expected;
   const auto parsed = parseDamageRule(d.text("rule"));
   if (!parsed || *parsed != expected)
-    d.fail("rule", "this material class uses rule '" + std::string(toString(expected)) + "', found '" + d.text("rule") + "'");
+    d.fail("rule", "this material class uses rule '" + std::string(toString(expected)) + "', found " +
+                       textForMessage(d.text("rule")));
   DamageThresholds t;
   for (DamageCriterion c : allDamageCriteria()) {
     const std::string key(toString(c));
@@ -238,7 +239,7 @@ ObjectCatalog parseRoot(const YAML::Node& root_node, const std::string& origin) 
   const ConfigNode root(root_node, origin, "");
   root.allowOnly({"format", "placement", "categories"});
   if (root.text("format") != kFormat)
-    root.fail("format", std::string("expected '") + kFormat + "', found '" + root.text("format") + "'");
+    root.fail("format", std::string("expected '") + kFormat + "', found " + textForMessage(root.text("format")));
   PlacementWindow placement;
   if (root.has("placement")) placement = parsePlacement(root.map("placement"), placement);
   const YAML::Node list = root_node["categories"];

@@ -110,6 +110,15 @@ TEST(Config, AFileThatIsNotSettingsIsQuotedByItsStartOnly) {
   EXPECT_LT(m.size(), 300u) << m;
 }
 
+TEST(Config, TextForMessageQuotesShortTextWholeAndCutsLongTextAtACharacter) {
+  EXPECT_EQ(twin::textForMessage("sphere"), "'sphere'");
+  EXPECT_EQ(twin::textForMessage(std::string(60, 'x')), "'" + std::string(60, 'x') + "'");
+  EXPECT_EQ(twin::textForMessage(std::string(61, 'x')), "'" + std::string(60, 'x') + "...' (61 characters)");
+  // 59 ASCII bytes then a two-byte character across the cut at 60: it is left out whole.
+  const std::string mixed = std::string(59, 'a') + "\xc3\xa9" + std::string(10, 'b');
+  EXPECT_EQ(twin::textForMessage(mixed), "'" + std::string(59, 'a') + "...' (71 characters)");
+}
+
 // YAML forbids a key twice in one map; yaml-cpp would keep both and read the first.
 TEST(Config, KeyGivenTwiceIsAnError) {
   auto c = ConfigNode::loadString("grasp:\n  hold_s: 2.0\n  lift_s: 1\n  hold_s: 3.0\n", "scn.yaml");
