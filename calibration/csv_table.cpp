@@ -4,11 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/text_file.h"
 
 namespace twin::calibration {
 
@@ -56,16 +55,7 @@ const std::vector<double>& NumericTable::column(const std::string& name) const {
   return it->second;
 }
 
-std::string readWholeFile(const std::string& path) {
-  // An ifstream opens a folder and reads nothing from it, which read as "file is empty".
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a folder; expected a trial or data file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open file (does it exist and is it readable?)");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string readWholeFile(const std::string& path) { return readTextFile(path, "a trial or data file"); }
 
 TextTable parseTextCsv(const std::string& text, const std::string& origin, char separator) {
   TextTable table;

@@ -1,11 +1,10 @@
 #include "controller/semantic_prior_table.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "core/config.h"
 #include "core/error.h"
+#include "core/text_file.h"
 
 namespace twin {
 namespace {
@@ -89,11 +88,7 @@ SemanticPriorTable SemanticPriorTable::loadCatalog(const std::string& path) {
 }
 
 void SemanticPriorTable::applyAnnotationsFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open the semantic annotation file");
-  std::stringstream text;
-  text << in.rdbuf();
-  applyAnnotationsText(text.str(), path);
+  applyAnnotationsText(readTextFile(path, "the semantic annotation file, a YAML file"), path);
 }
 
 void SemanticPriorTable::applyAnnotationsText(const std::string& yaml_text, const std::string& origin) {

@@ -1,13 +1,12 @@
 #include "core/config.h"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <set>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/text_file.h"
 
 namespace twin {
 namespace {
@@ -29,11 +28,9 @@ std::string rangeText(double lo, double hi) {
 }  // namespace
 
 ConfigNode ConfigNode::loadFile(const std::string& path) {
-  if (std::filesystem::is_directory(path)) throw InputError(path, "", "is a folder; expected a YAML file");
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open file");
+  const std::string text = readTextFile(path, "a YAML file");
   try {
-    YAML::Node root = YAML::LoadFile(path);
+    YAML::Node root = YAML::Load(text);
     // An empty file would run on built-in defaults alone, which is never what was meant.
     if (root.IsNull()) throw InputError(path, "", "holds no settings (empty, or comments only); expected a map of settings");
     return ConfigNode(root, path, "");

@@ -1,10 +1,9 @@
 #include "sim/catalog_overlay_loader.h"
 
-#include <fstream>
-#include <sstream>
 
 #include "core/config.h"
 #include "core/error.h"
+#include "core/text_file.h"
 
 namespace twin {
 namespace {
@@ -126,11 +125,7 @@ std::vector<std::string> applyCatalogOverlayText(ObjectCatalog& catalog, const s
 }
 
 std::vector<std::string> applyCatalogOverlay(ObjectCatalog& catalog, const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open the catalog overlay");
-  std::stringstream text;
-  text << in.rdbuf();
-  return applyCatalogOverlayText(catalog, text.str(), path);
+  return applyCatalogOverlayText(catalog, readTextFile(path, "the catalog overlay, a YAML file"), path);
 }
 
 ObjectCatalog loadObjectCatalogWithOverlay(const std::string& catalog_path, const std::string& overlay_path) {

@@ -1,12 +1,12 @@
 #include "sim/object_catalog.h"
 
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <sstream>
 
 #include "core/config.h"
 #include "core/error.h"
+#include "core/text_file.h"
 #include "sim/tet_mesh_generators.h"
 
 namespace twin {
@@ -305,11 +305,7 @@ const CategorySpec& ObjectCatalog::find(const std::string& name) const {
 std::string defaultCatalogPath() { return std::string(TWIN_ASSETS_DIR) + "/objects/catalog.yaml"; }
 
 ObjectCatalog loadObjectCatalog(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open the object catalog");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseObjectCatalog(text.str(), path);
+  return parseObjectCatalog(readTextFile(path, "the object catalog, a YAML file"), path);
 }
 
 ObjectCatalog parseObjectCatalog(const std::string& yaml_text, const std::string& origin) {

@@ -6,7 +6,6 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -14,6 +13,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/text_file.h"
 
 namespace twin {
 namespace {
@@ -218,17 +218,14 @@ JointDescription toJoint(const urdf::Joint& j, const std::string& urdf_path) {
 }  // namespace
 
 RobotDescription loadUrdf(const std::string& urdf_path) {
-  std::ifstream in(urdf_path);
-  if (!in) throw InputError(urdf_path, "", "cannot open the URDF file (expected a readable file)");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = readTextFile(urdf_path, "the URDF file");
 
   urdf::ModelInterfaceSharedPtr model;
   ErrorCapture capture;
   {
     std::lock_guard<std::mutex> lock(g_urdfdom_mutex);
     console_bridge::useOutputHandler(&capture);
-    model = urdf::parseURDF(text.str());
+    model = urdf::parseURDF(text);
     console_bridge::restorePreviousOutputHandler();
   }
   // urdfdom 3.0 logs an element it cannot parse (e.g. a cylinder radius "abc") and then leaves it
