@@ -40,7 +40,8 @@ struct TactileMsg {
   // Derived from the image (not from the simulator's contact state):
   bool in_contact = false;
   double contact_area_mm2 = 0;
-  Eigen::Vector2d contact_centroid_mm = Eigen::Vector2d::Zero();  ///< in the pad frame G (x along width)
+  /// In the pad frame G (x along width); (0, 0), the field's centre, when !in_contact: check that first.
+  Eigen::Vector2d contact_centroid_mm = Eigen::Vector2d::Zero();
   double normal_force_estimate_N = 0;     ///< from indentation, calibrated offline against force
   double max_indentation_mm = 0;
   Eigen::Vector2d mean_shear_mm = Eigen::Vector2d::Zero();  ///< mean marker displacement in the contact

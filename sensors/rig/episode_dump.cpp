@@ -46,11 +46,14 @@ void EpisodeDump::onTactile(const TactileMsg& m, TimeUs delivered_us) {
   const int f = m.finger == 0 ? 0 : 1;
   const std::string name = std::string(f == 0 ? "left_" : "right_") + stamp(tactile_frames_[f]++, m.capture_us) + ".png";
   png_.writeRgb8(dir_ + "/tactile/" + name, m.width_px, m.height_px, m.rgb);
+  // Without contact there is no centroid: its cells stay empty, since (0, 0) is the field's centre.
+  char centroid[64] = ",";
+  if (m.in_contact)
+    std::snprintf(centroid, sizeof centroid, "%.4g,%.4g", m.contact_centroid_mm.x(), m.contact_centroid_mm.y());
   char line[320];
-  std::snprintf(line, sizeof line, "%.4f,%.4f,%d,%d,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g\n", toSeconds(m.capture_us),
-                toSeconds(delivered_us), f, m.in_contact ? 1 : 0, m.contact_area_mm2, m.contact_centroid_mm.x(),
-                m.contact_centroid_mm.y(), m.normal_force_estimate_N, m.max_indentation_mm, m.mean_shear_mm.x(),
-                m.mean_shear_mm.y(), m.slip_indicator);
+  std::snprintf(line, sizeof line, "%.4f,%.4f,%d,%d,%.4g,%s,%.4g,%.4g,%.4g,%.4g,%.4g\n", toSeconds(m.capture_us),
+                toSeconds(delivered_us), f, m.in_contact ? 1 : 0, m.contact_area_mm2, centroid, m.normal_force_estimate_N,
+                m.max_indentation_mm, m.mean_shear_mm.x(), m.mean_shear_mm.y(), m.slip_indicator);
   tactile_csv_ << line;
   if (m.normal_force_estimate_N > strongest_force_N_[f]) {
     strongest_force_N_[f] = m.normal_force_estimate_N;
