@@ -74,17 +74,28 @@ std::map<std::string, double> untilForces(const CalibrateArgs& a, const std::vec
   std::stringstream ss(a.until_force_list);
   std::set<std::string> given;
   std::string item;
+  // "kiwi=5, mango=3" as typed: the spaces around names and numbers are not part of them.
+  const auto trimmed = [](const std::string& t) {
+    const auto b = t.find_first_not_of(" \t"), e = t.find_last_not_of(" \t");
+    return b == std::string::npos ? std::string() : t.substr(b, e - b + 1);
+  };
+  std::string known;
+  for (const auto& [c, f] : out) known += (known.empty() ? "" : ", ") + c;
   while (std::getline(ss, item, ',')) {
+    item = trimmed(item);
     if (item.empty()) continue;
     const auto eq = item.find('=');
     if (eq == std::string::npos) throw InputError("--until-force", item, "expected NAME=FORCE_N, e.g. kiwi=1.0");
-    const std::string name = item.substr(0, eq), text = item.substr(eq + 1);
+    const std::string name = trimmed(item.substr(0, eq)), text = trimmed(item.substr(eq + 1));
+    if (name.empty())
+      throw InputError("--until-force", item, "expected NAME=FORCE_N with a category name before '=', e.g. kiwi=1.0");
     errno = 0;
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);
     if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v) || !(v >= 0.01 && v <= 1e4))
       throw InputError("--until-force", name, "expected a force in [0.01, 10000] N, found " + textForMessage(text));
-    if (!out.count(name)) throw InputError("--until-force", name, "no trials of this category in the data");
+    if (!out.count(name))
+      throw InputError("--until-force", name, "no trials of this category in the data; expected one of " + known);
     if (!given.insert(name).second)
       throw InputError("--until-force", name, "given twice; expected each category once, e.g. kiwi=1,banana=4.5");
     out[name] = v;

@@ -80,6 +80,22 @@ TEST_F(RealData, UntilForceMustBeFiniteAndGivenOncePerFruit) {
   EXPECT_NE(r.out.find("given twice"), std::string::npos) << r.out;
 }
 
+TEST_F(RealData, UntilForceNamesAreTrimmedAndAnUnknownOrEmptyNameIsExplained) {
+  // As typed with spaces after the commas: the same as without.
+  RunResult r = run("calibrate loo --data " + data_root() + " --until-force 'kiwi=50, mango = 6'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(lineStartingWith(r.out, "kiwi,"), "kiwi,50.00,32,0,,,,") << r.out;
+  EXPECT_NE(lineStartingWith(r.out, "mango,").find("mango,6.00,62,62,"), std::string::npos) << r.out;
+  r = run("calibrate loo --data " + data_root() + " --until-force tomato=5");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("field 'tomato': no trials of this category in the data; expected one of banana, kiwi, mango"),
+            std::string::npos)
+      << r.out;
+  r = run("calibrate loo --data " + data_root() + " --until-force =5");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("with a category name before '='"), std::string::npos) << r.out;
+}
+
 TEST_F(RealData, AMissingDataFolderAndAPlainFileAreToldApart) {
   RunResult r = run("calibrate loo --data " + (tmp_ / "nowhere").string());
   EXPECT_EQ(r.exit_code, 2) << r.out;
