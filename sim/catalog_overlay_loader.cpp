@@ -1,6 +1,5 @@
 #include "sim/catalog_overlay_loader.h"
 
-
 #include "core/config.h"
 #include "core/error.h"
 #include "core/text_file.h"
@@ -34,7 +33,8 @@ void applyModulus(const ConfigNode& obj, const YAML::Node& raw, CategorySpec& sp
   // Checked after the value, so that a null value reports the writer's reason first.
   if (e.text("basis", "") != kBasis)
     e.fail("basis", std::string("expected '") + kBasis + "' (E mapped through the twin's own contact law), found " +
-                        textForMessage(e.text("basis", "")) + "; an overlay without it predates the twin mapping: re-run `twin calibrate fit`");
+                        textForMessage(e.text("basis", "")) +
+                        "; an overlay without it predates the twin mapping: re-run `twin calibrate fit`");
   VariedValue& v = spec.variation.youngs_modulus_Pa;
   if (e.has("p10") || e.has("p90")) {
     const double p10 = positiveNumber(e, re, "p10", kOverlayMinModulus_Pa, kOverlayMaxModulus_Pa);
