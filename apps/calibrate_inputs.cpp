@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "calibration/csv_table.h"
 #include "calibration/data_location.h"
 #include "calibration/fruit_trial_reader.h"
 #include "calibration/trial_log_format.h"
@@ -74,19 +75,14 @@ std::map<std::string, double> untilForces(const CalibrateArgs& a, const std::vec
   std::stringstream ss(a.until_force_list);
   std::set<std::string> given;
   std::string item;
-  // "kiwi=5, mango=3" as typed: the spaces around names and numbers are not part of them.
-  const auto trimmed = [](const std::string& t) {
-    const auto b = t.find_first_not_of(" \t"), e = t.find_last_not_of(" \t");
-    return b == std::string::npos ? std::string() : t.substr(b, e - b + 1);
-  };
   std::string known;
   for (const auto& [c, f] : out) known += (known.empty() ? "" : ", ") + c;
   while (std::getline(ss, item, ',')) {
-    item = trimmed(item);
+    item = cal::trim(item);  // "kiwi=5, mango=3" as typed: the spaces are not part of the names
     if (item.empty()) continue;
     const auto eq = item.find('=');
     if (eq == std::string::npos) throw InputError("--until-force", item, "expected NAME=FORCE_N, e.g. kiwi=1.0");
-    const std::string name = trimmed(item.substr(0, eq)), text = trimmed(item.substr(eq + 1));
+    const std::string name = cal::trim(item.substr(0, eq)), text = cal::trim(item.substr(eq + 1));
     if (name.empty())
       throw InputError("--until-force", item, "expected NAME=FORCE_N with a category name before '=', e.g. kiwi=1.0");
     errno = 0;
