@@ -8,10 +8,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
+#include "tests/app/twin_cli_fixture.h"
+
 namespace fs = std::filesystem;
+using twin_cli_test::slurp;
 
 namespace {
 
@@ -19,13 +21,6 @@ struct Result {
   int rc = -1;
   std::string out, err;
 };
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // Runs `exe args` through the shell, stdout and stderr kept apart.
 Result run(const std::string& exe, const std::string& args) {

@@ -7,50 +7,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <utility>
 
-namespace fs = std::filesystem;
+#include "tests/app/twin_cli_fixture.h"
 
-namespace {
-int runTwin(const std::string& args, std::string* output) {
-  const fs::path log = fs::temp_directory_path() / ("twin_cli_" + std::to_string(::getpid()) + ".log");
-  const int rc = std::system((std::string(TWIN_TWIN_EXE) + " " + args + " > " + log.string() + " 2>&1").c_str());
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (output) *output = ss.str();
-  return WEXITSTATUS(rc);
-}
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-// An empty folder of this test's own under the temp folder (any earlier one removed).
-fs::path freshDir(const std::string& stem) {
-  const fs::path dir = fs::temp_directory_path() / (stem + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-// An output folder holding an earlier run's summary, which a failed run must leave alone.
-const char* const kEarlierSummary = "{\"earlier\": true}\n";
-void seedEarlierOutputs(const fs::path& out_dir) {
-  fs::create_directories(out_dir);
-  std::ofstream(out_dir / "summary.json") << kEarlierSummary;
-}
-std::string defaultScenario() { return std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml"; }
-// A short variant of the default scenario (same object, a 0.2 s hold).
-fs::path writeShortScenario(const fs::path& dir) {
-  std::ofstream(dir / "short.yaml") << "name: short\nseed: 3\nrobot:\n  urdf: " << TWIN_SOURCE_DIR
-                                     << "/assets/robots/ur5e_gripper.urdf\nobject:\n  cell_size_m: 0.013\n"
-                                        "  size_m: [0.065, 0.065, 0.065]\n  material: {density_kg_m3: 348}\n"
-                                        "grasp:\n  grasp_force_N: 2.0\n  hold_s: 0.2\n";
-  return dir / "short.yaml";
-}
-}  // namespace
+using namespace twin_cli_test;
 
 TEST(TwinRun, WritesTraceAndSummaryWithTheDocumentedKeys) {
   const fs::path dir = freshDir("twin_run");
