@@ -5,10 +5,12 @@
 #include <iostream>
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <memory>
 
 #include "apps/cli_checks.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "sim/episode.h"
 
 #ifdef TWIN_HAVE_SENSORS
@@ -64,6 +66,7 @@ void warnAboutEarlierDump(const std::string& dump_dir) {
 }
 
 int run(const RunOptions& o) {
+  const InterruptScope interrupt_scope;  // Ctrl-C ends the trial early and keeps what it produced
   std::filesystem::path trace_tmp;  // set once opened; removed again if the run fails
   std::filesystem::path made_out;   // the --out folder, if this run made it; removed again if the run fails and it is empty
   auto fail = [&](const std::string& message, int rc) {
@@ -146,6 +149,20 @@ int run(const RunOptions& o) {
 #endif
     }
     trace.close();
+    if (s.interrupted) {
+      // Not a trial result: no summary is written (an earlier one stays), and the trace so far is
+      // kept under a name of its own, so that it is never taken for a whole trial's.
+      const std::filesystem::path partial = dir / "trace.interrupted.csv";
+      std::filesystem::rename(trace_tmp, partial);
+      trace_tmp.clear();
+      const int sig = interruptSignal();
+      std::cerr << "twin run: interrupted (" << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << ") at t = "
+                << numberForMessage(s.sim_time_s) << " s: no summary written"
+                << (made_out.empty() ? " (earlier outputs in " + dir.string() + " are unchanged)" : std::string())
+                << "; the trace so far is " << partial.string()
+                << (o.dump_dir.empty() ? "" : ", and " + o.dump_dir + " holds the sensors' frames so far") << std::endl;
+      return 128 + sig;  // the shell's convention for a process ended by that signal
+    }
     std::filesystem::rename(trace_tmp, dir / "trace.csv");
     writeAtomically(dir / "summary.json", s.toJson());
     std::cerr << "twin run: success=" << (s.success ? "true" : "false") << (s.sim_failure ? " SIMULATION FAILURE" : "")

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "core/interrupt.h"
 #include "core/json_writer.h"
 #include "sim/bullet_version.h"
 #include "sim/grasp_scene.h"
@@ -105,6 +106,10 @@ EpisodeSummary runScriptedEpisode(const Scenario& scenario, std::ostream& trace,
     // (5) Sensors sample the new state; then ground truth.
     if (listener) listener->afterStep(scene, world.time());
     if (outcome.endsTrial(observer.checkStep(), toSeconds(world.time()), sum)) break;  // a blow-up or a fall off the table
+    if (interruptRequested()) {  // Ctrl-C: the caller writes out what the trial has produced so far
+      sum.interrupted = true;
+      break;
+    }
     const bool trace_due = world.time() % trace_period_us == 0;
     const double now_s = toSeconds(world.time());
     const bool in_hold = now_s > hold_start && now_s <= hold_end;

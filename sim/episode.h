@@ -13,6 +13,8 @@ struct EpisodeSummary {
   std::uint64_t seed = 0;
   bool success = false;
   bool sim_failure = false;
+  /// Ended early by Ctrl-C or SIGTERM (core/interrupt.h): not a trial result, so nothing reports it as one.
+  bool interrupted = false;
   std::string failure_reason;     ///< why the simulation failed (blow-up), or why the grasp did not succeed
   double sim_time_s = 0;
   double wall_time_s = 0;         ///< not part of the trace: it varies run to run

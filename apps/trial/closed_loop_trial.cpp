@@ -10,6 +10,7 @@
 #include "controller/adaptive_grasp_controller.h"
 #include "controller/controller_factory.h"
 #include "core/control_interface.h"
+#include "core/interrupt.h"
 #include "core/error.h"
 #include "sensors/delay_line.h"
 #include "sensors/rig/sensor_rig.h"
@@ -182,6 +183,10 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
     world.step();
     rig.afterStep(scene, world.time());
     if (outcome.endsTrial(observer.checkStep(), toSeconds(world.time()), sum)) break;  // a blow-up or a fall off the table
+    if (interruptRequested()) {  // Ctrl-C: the caller writes out what the trial has produced so far
+      sum.interrupted = true;
+      break;
+    }
     const std::string state = controller->stateName();
     const bool in_hold = state == "hold_transport";
     const bool in_contact_window = state == "load" || state == "lift" || in_hold || state == "place";
