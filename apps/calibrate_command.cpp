@@ -352,7 +352,7 @@ void addCalibrateCommand(CLI::App& app) {
       "squeeze-check", "One Bullet squeeze of a sphere between two flat pads against Hertz (defaults: the mesh, "
                        "material and pads the replay and the twin recovery test use, closed by 3 mm at 10 mm/s, "
                        "where the replay closes at 20 mm/s)");
-  // Ranges: the scenario's for the material (docs/scenario.md), a few millimetres to a melon for
+  // Ranges: the scenario's for the material (README, "Scenario files"), a few millimetres to a melon for
   // the radius, and mesh and speed limits inside which one squeeze ends within minutes.
   check->add_option("--radius-mm", args->radius_mm, "Sphere radius, mm")
       ->check(twin::cli::numberIn(1, 250, "mm"))->capture_default_str();

@@ -21,7 +21,7 @@ struct JointStateMsg {
   double gripper_force_N = 0;             ///< squeeze force estimated from the finger motor effort
 };
 
-/// Six-axis wrist force/torque sensor reading, in the sensor frame S (see docs/frames.md): the
+/// Six-axis wrist force/torque sensor reading, in the sensor frame S (docs/sensors.md, "Wrist F/T"): the
 /// wrench that the gripper and its load exert on the flange.
 struct WrenchMsg {
   TimeUs capture_us = 0;

@@ -1,5 +1,5 @@
 #pragma once
-// One trial from scenario to outcome: builds the scene, runs the tick (docs/tick.md) with the
+// One trial from scenario to outcome: builds the scene, runs the tick (docs/physics.md, "The world and its tick") with the
 // scripted grasp, records a deterministic trace and measures the outcome from ground truth.
 #include <ostream>
 #include <string>
