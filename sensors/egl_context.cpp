@@ -62,10 +62,12 @@ struct Candidate {
   EGLDisplay display = EGL_NO_DISPLAY;
 };
 
-// An NVIDIA EGL device, if the driver exposes one (EGL_NV_device_cuda marks NVIDIA's devices;
-// Mesa's software device carries EGL_MESA_device_software instead and is not worth choosing over
-// the surfaceless platform, which is the same llvmpipe).
-EGLDisplay nvidiaDeviceDisplay(const char* client_ext, std::string& why_not) {
+// An EGL device's display: an NVIDIA device if the driver exposes one (EGL_NV_device_cuda marks
+// NVIDIA's devices), else, unless `nvidia_only`, the first device listed. "auto" asks for NVIDIA
+// only: Mesa's software device (EGL_MESA_device_software) is the same llvmpipe as the surfaceless
+// platform, not worth choosing over it. An explicit "device" takes it, so that the device
+// platform's code path runs, and is tested, on a machine without a GPU.
+EGLDisplay deviceDisplay(const char* client_ext, bool nvidia_only, std::string& why_not) {
   if (!hasToken(client_ext, "EGL_EXT_platform_device") ||
       !(hasToken(client_ext, "EGL_EXT_device_enumeration") || hasToken(client_ext, "EGL_EXT_device_base"))) {
     why_not = "EGL client lacks EGL_EXT_platform_device/EGL_EXT_device_enumeration";
@@ -87,14 +89,17 @@ EGLDisplay nvidiaDeviceDisplay(const char* client_ext, std::string& why_not) {
   }
   std::vector<EGLDeviceEXT> devices(static_cast<std::size_t>(count));
   queryDevices(count, devices.data(), &count);
-  for (EGLint i = 0; i < count; ++i) {
-    const char* dev_ext = queryDeviceString(devices[static_cast<std::size_t>(i)], EGL_EXTENSIONS);
-    if (hasToken(dev_ext, "EGL_NV_device_cuda")) {
-      EGLDisplay d = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[static_cast<std::size_t>(i)], nullptr);
+  for (const bool want_nvidia : {true, false}) {
+    if (!want_nvidia && nvidia_only) break;
+    for (EGLint i = 0; i < count; ++i) {
+      const EGLDeviceEXT device = devices[static_cast<std::size_t>(i)];
+      if (want_nvidia && !hasToken(queryDeviceString(device, EGL_EXTENSIONS), "EGL_NV_device_cuda")) continue;
+      EGLDisplay d = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
       if (d != EGL_NO_DISPLAY) return d;
     }
   }
-  why_not = std::to_string(count) + " EGL device(s), none of them NVIDIA (EGL_NV_device_cuda)";
+  why_not = std::to_string(count) + " EGL device(s), " +
+            (nvidia_only ? "none of them NVIDIA (EGL_NV_device_cuda)" : "none of them gave a display");
   return EGL_NO_DISPLAY;
 }
 
@@ -170,7 +175,7 @@ std::shared_ptr<EglContext> EglContext::create(const EglContextOptions& options)
 
   if (platform == "auto" || platform == "device") {
     std::string why;
-    EGLDisplay d = nvidiaDeviceDisplay(client_ext, why);
+    EGLDisplay d = deviceDisplay(client_ext, platform == "auto", why);
     if (d == EGL_NO_DISPLAY) tried.push_back("device: " + why);
     tryInit(d, "device");
   }

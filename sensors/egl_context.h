@@ -17,7 +17,9 @@ class EglError : public std::runtime_error {
 
 struct EglContextOptions {
   /// Which EGL platform to use: "auto" (device platform when an NVIDIA EGL device is present, else
-  /// Mesa surfaceless), "device" or "surfaceless" (either one only, error if it fails). The
+  /// Mesa surfaceless), "device" or "surfaceless" (either one only, error if it fails). "device"
+  /// takes an NVIDIA device if there is one, else the first device listed: on a machine without a
+  /// GPU, Mesa's software device (llvmpipe, as surfaceless), which is how CI runs this path. The
   /// environment variable TWIN_EGL_PLATFORM overrides this, so a run can be forced onto llvmpipe.
   std::string platform = "auto";
   /// Keep freed heap memory instead of trimming it (mallopt M_TRIM_THRESHOLD, process-wide): llvmpipe

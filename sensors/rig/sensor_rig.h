@@ -58,6 +58,7 @@ class SensorRig : public StepListener {
   void start(const GraspScene& scene) override;
   void afterStep(const GraspScene& scene, TimeUs now_us) override;
   void finish(const GraspScene& scene) override;
+  /// GL_RENDERER and the EGL platform, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) on the EGL surfaceless platform".
   const std::string& rendererName() const { return renderer_name_; }
 
  private:

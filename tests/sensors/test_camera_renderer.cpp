@@ -117,6 +117,41 @@ TEST(CameraRenderer, StaticMeshesAreCachedAndDynamicOnesReuploaded) {
   EXPECT_THROW(r.render(scene, cam, {}, out), InvariantError);  // duplicate id
 }
 
+// The EGL device platform, the path an NVIDIA GPU takes, asked for by name: on a machine without a
+// GPU it takes Mesa's software device, so that the enumeration, the device's display, its context
+// and a render run here too. Both software, the images must equal the surfaceless platform's bit
+// for bit (the same llvmpipe); on a GPU the device's depth must still be the plane's.
+TEST(CameraRenderer, DevicePlatformStartsAndRendersHeadless) {
+  unsetenv("TWIN_EGL_PLATFORM");  // it would override the option
+  EglContextOptions opt;
+  opt.platform = "device";
+  const std::shared_ptr<EglContext> device = EglContext::create(opt);
+  EXPECT_EQ(device->platform(), "device");
+  EXPECT_TRUE(device->fallbackReason().empty());
+  std::printf("EGL device platform: GL_RENDERER %s, GL_VERSION %s\n", device->glRenderer().c_str(),
+              device->glVersion().c_str());
+  RenderCamera cam;
+  cam.intrinsics = d435iIntrinsics(160, 120);
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 2.0, 0.8, 0.5f));
+  scene.meshes.push_back(uvSphere(2, 0.15, Eigen::Vector3d(0.1, 0.05, 1.0), 24, 48));
+  RenderOutput on_device, on_surfaceless;
+  {
+    MeshRenderer r(device);
+    r.render(scene, cam, {}, on_device);
+  }
+  MeshRenderer(sharedContext()).render(scene, cam, {}, on_surfaceless);
+  ASSERT_EQ(on_device.depth_m.size(), 160u * 120u);
+  EXPECT_NEAR(on_device.depth_m[60 * 160 + 60], 2.0f, 1e-4f);  // left of the sphere: the plane behind it
+  const auto hits = std::count_if(on_device.depth_m.begin(), on_device.depth_m.end(), [](float z) { return z > 0; });
+  EXPECT_GT(hits, 1000);
+  if (device->isSoftware() && sharedContext()->isSoftware()) {
+    EXPECT_EQ(std::memcmp(on_device.depth_m.data(), on_surfaceless.depth_m.data(), on_device.depth_m.size() * sizeof(float)), 0);
+    EXPECT_EQ(on_device.rgba, on_surfaceless.rgba);
+    EXPECT_EQ(on_device.material, on_surfaceless.material);
+  }
+}
+
 // The depth target is read as RED/FLOAT where the driver offers it and as RGBA/FLOAT (the read
 // every OpenGL ES driver must accept) where it does not: both reads must give the same images, bit
 // for bit, on a scene with several depths and the background.
