@@ -65,6 +65,16 @@ void warnAboutEarlierDump(const std::string& dump_dir) {
               << std::endl;
 }
 
+#ifdef TWIN_HAVE_SENSORS
+/// Finishes a dump and says what it holds.
+void finishDump(EpisodeDump& dump) {
+  const std::string sheet = dump.finish();
+  std::cerr << "twin run: dumped " << dump.cameraFrames() << " camera frames, " << dump.tactileFrames()
+            << " tactile frames, ft.csv, tactile.csv and "
+            << (sheet.empty() ? std::string("no contact sheet (no frame was captured)") : sheet) << std::endl;
+}
+#endif
+
 int run(const RunOptions& o) {
   const InterruptScope interrupt_scope;  // Ctrl-C ends the trial early and keeps what it produced
   std::filesystem::path trace_tmp;  // set once opened; removed again if the run fails
@@ -126,9 +136,7 @@ int run(const RunOptions& o) {
       options.dump = dump.get();
       s = runClosedLoopEpisode(scenario, options, trace, &std::cerr);
       if (dump) {
-        const std::string sheet = dump->finish();
-        std::cerr << "twin run: dumped " << dump->cameraFrames() << " camera frames, " << dump->tactileFrames()
-                  << " tactile frames, ft.csv, tactile.csv and " << sheet << std::endl;
+        finishDump(*dump);
       }
 #else
       throw InputError("command line", "--method", "this build has no controller (configure with -DTWIN_WITH_CONTROLLER=ON)");
@@ -141,9 +149,7 @@ int run(const RunOptions& o) {
       SensorRig rig(sensors, scenario.seed, dump);
       std::cerr << "twin run: sensors on, camera rendered by " << rig.rendererName() << std::endl;
       s = runScriptedEpisode(scenario, trace, &std::cerr, &rig);
-      const std::string sheet = dump.finish();
-      std::cerr << "twin run: dumped " << dump.cameraFrames() << " camera frames, " << dump.tactileFrames()
-                << " tactile frames, ft.csv, tactile.csv and " << sheet << std::endl;
+      finishDump(dump);
 #else
       throw InputError("command line", "--dump", "this build has no sensor emulators (configure with -DTWIN_WITH_SENSORS=ON)");
 #endif

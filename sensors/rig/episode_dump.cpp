@@ -89,7 +89,8 @@ std::string EpisodeDump::finish() {
   // Four tiles a row, each 240 px high and at most 480 wide: the D435i's 848 x 480 and the pads'
   // 4:3 fit whole; an unusual resolution (4096 x 16) is scaled to the width instead of widening
   // the sheet.
-  if (!tiles.empty()) sensors::writeContactSheet(path, tiles, 240, 4, 4, 480);
+  if (tiles.empty()) return "";
+  sensors::writeContactSheet(path, tiles, 240, 4, 4, 480);
   return path;
 }
 

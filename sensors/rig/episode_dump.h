@@ -22,7 +22,8 @@ class EpisodeDump : public MessageSink {
   void onTactile(const TactileMsg& msg, TimeUs delivered_us) override;
   void onCameraFrame(const CameraFrameMsg& msg, TimeUs delivered_us) override;
   /// Waits for every image to be written (throws the first write error), writes the contact sheet;
-  /// returns its path.
+  /// returns its path, or "" when there was nothing to put on it (an episode ended before its first
+  /// frame), and then writes none.
   std::string finish();
   int cameraFrames() const { return camera_frames_; }
   int tactileFrames() const { return tactile_frames_[0] + tactile_frames_[1]; }

@@ -61,3 +61,24 @@ TEST(EpisodeDump, TactileRowsLeaveTheCentroidEmptyWithoutContact) {
   EXPECT_TRUE(fs::exists(dir / "tactile" / "left_0000_t000.0170s.png"));
   fs::remove_all(dir);
 }
+
+// An episode that ends before its first frame (interrupted at once, or a blow-up in the first
+// steps) has nothing for the contact sheet: finish() says so with "" and writes none, rather than
+// returning a path with no file behind it. With a frame the sheet is written where it says.
+TEST(EpisodeDump, ContactSheetOnlyWhenThereIsAFrame) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "twin_episode_dump_sheet";
+  fs::remove_all(dir);
+  {
+    EpisodeDump empty(dir.string(), 1.0);
+    EXPECT_EQ(empty.finish(), "");
+  }
+  EXPECT_FALSE(fs::exists(dir / "contact_sheet.png"));
+  EXPECT_TRUE(fs::exists(dir / "ft.csv"));  // the streams' headers are still written
+  {
+    EpisodeDump one(dir.string(), 1.0);
+    one.onTactile(padFrame(0, 17000, true), 29000);
+    EXPECT_EQ(one.finish(), (dir / "contact_sheet.png").string());
+  }
+  EXPECT_TRUE(fs::exists(dir / "contact_sheet.png"));
+  fs::remove_all(dir);
+}
