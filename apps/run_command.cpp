@@ -135,9 +135,7 @@ int run(const RunOptions& o) {
       options.max_duration_s = o.max_duration_s;
       options.dump = dump.get();
       s = runClosedLoopEpisode(scenario, options, trace, &std::cerr);
-      if (dump) {
-        finishDump(*dump);
-      }
+      if (dump) finishDump(*dump);
 #else
       throw InputError("command line", "--method", "this build has no controller (configure with -DTWIN_WITH_CONTROLLER=ON)");
 #endif
