@@ -29,7 +29,7 @@
 #include "calibration/twin/trial_replay.h"
 #include "calibration/twin/twin_catalog_mapping.h"
 #include "calibration/twin/twin_squeeze_setup.h"
-#include "calibration/atomic_file.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace cal = twin::calibration;
@@ -81,8 +81,8 @@ std::string defaultOverlayPath(const std::string& model_path) {
 /// target (`bench`) is about the fits; the mapping is simulation and is reported separately.
 void runFit(const CalibrateArgs& a) {
   const std::string overlay = a.overlay.empty() ? defaultOverlayPath(a.out) : a.overlay;
-  cal::checkOutputFile(a.out, "--out");
-  cal::checkOutputFile(overlay, "--overlay");
+  twin::checkOutputFile(a.out, "--out");
+  twin::checkOutputFile(overlay, "--overlay");
   if (twin::calibrate_cli::samePath(a.out, overlay))
     throw twin::InputError(overlay, "--overlay", "is the same file as --out; expected two different files");
   const auto t0 = std::chrono::steady_clock::now();
@@ -96,7 +96,7 @@ void runFit(const CalibrateArgs& a) {
   std::map<std::string, cal::TwinCatalogValues> twin_values;
   if (!a.no_twin_mapping) twin_values = cal::mapModelToTwin(model, d.trials, &std::cerr);
   const auto t3 = std::chrono::steady_clock::now();
-  cal::StagedFiles outputs;  // both written before either replaces its earlier file
+  twin::StagedFiles outputs;  // both written before either replaces its earlier file
   outputs.stage(a.out, cal::formatCalibrationModel(model));
   outputs.stage(overlay, cal::formatCatalogOverlay(model, twin_values));
   outputs.commit();
@@ -192,7 +192,7 @@ void runBench(const CalibrateArgs& a) {
 /// (calibration/twin/trial_replay.h); per-trial CSV to --out, per-category summary on stdout,
 /// progress on stderr.
 void runReplay(const CalibrateArgs& a) {
-  cal::checkOutputFile(a.out, "--out");
+  twin::checkOutputFile(a.out, "--out");
   LoadedData d = loadData(a);
   std::optional<cal::CalibrationModel> model;
   if (!a.model.empty()) model = cal::readCalibrationModel(a.model);
@@ -220,7 +220,7 @@ void runReplay(const CalibrateArgs& a) {
     }
     results.push_back(cal::replayCategory(name, list, g, modulus, &std::cerr));
   }
-  cal::writeFileAtomically(a.out, cal::formatReplayCsv(results, modulus));
+  twin::writeFileAtomically(a.out, cal::formatReplayCsv(results, modulus));
   std::printf("fruit,radius_mm,trials,replayed,reference_E_Pa,median_rms_N,mean_rms_N,p90_rms_N,median_rms_over_peak,"
               "median_E_twin_over_E_hertz,median_twin_pressure_at_rupture_kPa\n");
   for (const auto& c : results) {

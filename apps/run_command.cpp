@@ -5,10 +5,13 @@
 #include <iostream>
 #include <algorithm>
 #include <cmath>
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <memory>
 
 #include "apps/cli_checks.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "sim/episode.h"
@@ -36,18 +39,6 @@ struct RunOptions {
   std::string method;    // empty: the scripted grasp (known object pose); else the paper's stack or a baseline
   double max_duration_s = 25.0;
 };
-
-/// Writes `text` to `path` through a temporary file and a rename, so that a failure never leaves a
-/// half-written file in place of a good one.
-void writeAtomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw InputError(tmp.string(), "", "cannot write");
-    out << text;
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 /// Images already in a dump folder stay where this run writes none of the same name, so a folder
 /// reused for a shorter episode mixes two runs: say so (nothing is deleted).
@@ -153,6 +144,11 @@ int run(const RunOptions& o) {
 #endif
     }
     trace.close();
+    // A full disk fails the writes silently until here: a trace cut short must not be renamed into
+    // place as a whole trial's (nor its summary written), and the earlier outputs stay.
+    if (!trace)
+      throw InputError(trace_tmp.string(), "", std::string("cannot write the trace (") + std::strerror(errno) +
+                                               "; is the disk full?); earlier outputs are kept");
     if (s.interrupted) {
       // Not a trial result: no summary is written (an earlier one stays), and the trace so far is
       // kept under a name of its own, so that it is never taken for a whole trial's.
@@ -167,8 +163,12 @@ int run(const RunOptions& o) {
                 << (o.dump_dir.empty() ? "" : ", and " + o.dump_dir + " holds the sensors' frames so far") << std::endl;
       return 128 + sig;  // the shell's convention for a process ended by that signal
     }
+    // The summary is written in full (or the run fails, leaving the earlier files) before either
+    // file replaces its earlier copy.
+    StagedFiles summary;
+    summary.stage((dir / "summary.json").string(), s.toJson());
     std::filesystem::rename(trace_tmp, dir / "trace.csv");
-    writeAtomically(dir / "summary.json", s.toJson());
+    summary.commit();
     std::cerr << "twin run: success=" << (s.success ? "true" : "false") << (s.sim_failure ? " SIMULATION FAILURE" : "")
               << (s.failure_reason.empty() ? "" : " (" + s.failure_reason + ")") << ", lift "
               << (std::isnan(s.lift_height_m) ? std::string("not measured") : numberForMessage(s.lift_height_m) + " m")

@@ -2,7 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "calibration/atomic_file.h"
+#include "core/atomic_file.h"
 
 namespace twin::calibration {
 namespace {

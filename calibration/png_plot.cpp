@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "calibration/atomic_file.h"
+#include "core/atomic_file.h"
 #include "calibration/bitmap_font.h"
 #include "core/error.h"
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "calibration/atomic_file.h"
+#include "core/atomic_file.h"
 #include "calibration/calibration_pipeline.h"
 #include "calibration/png_plot.h"
 #include "calibration/stiffness_fit.h"

@@ -4,7 +4,7 @@
 #include <sstream>
 #include <utility>
 
-#include "calibration/atomic_file.h"
+#include "core/atomic_file.h"
 #include "calibration/csv_table.h"
 #include "calibration/fruit_trial_reader.h"
 #include "calibration/squeeze_column_ranges.h"

@@ -106,6 +106,28 @@ TEST(TwinRun, EnvironmentErrorHasItsOwnExitCode) {
   fs::remove_all(dir);
 }
 
+// A disk that fills up during the run: the trace's writes fail (here into /dev/full, which the
+// trace's temporary is made to point at), and the run must say so instead of renaming a cut-short
+// trace into place and reporting the trial (it did: exit 0, a truncated trace.csv and an empty
+// summary.json over the earlier ones, seen on a full tmpfs). The earlier outputs stay.
+TEST(TwinRun, FullDiskIsAnErrorThatKeepsTheEarlierOutputs) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this machine";
+  const fs::path dir = freshDir("twin_full_disk");
+  const fs::path scenario = writeShortScenario(dir), out_dir = dir / "o";
+  seedEarlierOutputs(out_dir);
+  std::ofstream(out_dir / "trace.csv") << "earlier trace\n";
+  fs::create_symlink("/dev/full", out_dir / "trace.csv.tmp");
+  std::string out;
+  EXPECT_EQ(runTwin("run " + scenario.string() + " --out " + out_dir.string(), &out), 2) << out;
+  EXPECT_NE(out.find("cannot write the trace (No space left on device; is the disk full?); earlier outputs are kept"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(slurp(out_dir / "summary.json"), kEarlierSummary);
+  EXPECT_EQ(slurp(out_dir / "trace.csv"), "earlier trace\n");
+  EXPECT_FALSE(fs::exists(fs::symlink_status(out_dir / "trace.csv.tmp")));  // the temporary is gone
+  fs::remove_all(dir);
+}
+
 // Bad options are errors that name the option, before the scenario is simulated or any output is
 // written (no output folder appears).
 TEST(TwinRun, BadOptionsAreErrorsBeforeAnythingIsWritten) {

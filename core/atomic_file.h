@@ -1,15 +1,16 @@
 #pragma once
 // Outputs are written to a temporary file beside the target and renamed into place, so that an
-// error (or a crash) part-way through never leaves a truncated model, overlay or report behind and
-// never destroys the previous good copy. A command that writes several files checks every output
-// location before any work (checkOutputFile), then stages them all (StagedFiles) and renames them
-// only once every one has been written, so that a failure leaves every earlier file untouched.
+// error (or a crash, or a full disk) part-way through never leaves a truncated summary, model,
+// overlay or report behind and never destroys the previous good copy. A command that writes
+// several files checks every output location before any work (checkOutputFile), then stages them
+// all (StagedFiles) and renames them only once every one has been written, so that a failure
+// leaves every earlier file untouched. (Used by `twin run` and `twin calibrate`.)
 #include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
 
-namespace twin::calibration {
+namespace twin {
 
 /// Writes `content` to `path` atomically (temp file in the same folder + rename).
 /// Throws twin::InputError naming `path` when the folder cannot be written.
@@ -44,4 +45,4 @@ class StagedFiles {
   std::vector<std::pair<std::string, std::string>> staged_;  ///< (temporary, target)
 };
 
-}  // namespace twin::calibration
+}  // namespace twin

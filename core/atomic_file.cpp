@@ -1,4 +1,4 @@
-#include "calibration/atomic_file.h"
+#include "core/atomic_file.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -9,7 +9,7 @@
 
 #include "core/error.h"
 
-namespace twin::calibration {
+namespace twin {
 namespace {
 
 namespace fs = std::filesystem;
@@ -133,4 +133,4 @@ void StagedFiles::commit() {
   staged_.clear();
 }
 
-}  // namespace twin::calibration
+}  // namespace twin
