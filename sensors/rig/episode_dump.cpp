@@ -1,7 +1,10 @@
 #include "sensors/rig/episode_dump.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <utility>
 
 #include "core/error.h"
 #include "sensors/depth_preview.h"
@@ -76,8 +79,13 @@ void EpisodeDump::onCameraFrame(const CameraFrameMsg& m, TimeUs) {
 
 std::string EpisodeDump::finish() {
   png_.finish();
-  ft_csv_.flush();
-  tactile_csv_.flush();
+  // A full disk fails the streams' writes silently: say so rather than leave cut-short CSVs unnoticed.
+  for (const auto& [csv, name] : {std::pair{&ft_csv_, "ft.csv"}, std::pair{&tactile_csv_, "tactile.csv"}}) {
+    csv->flush();
+    if (!*csv)
+      throw InputError(dir_ + "/" + name, "",
+                       std::string("cannot write the dump file (") + std::strerror(errno) + "; is the disk full?)");
+  }
   std::vector<sensors::RgbImage> tiles = sheet_rgb_;
   if (!sheet_depth_.rgb.empty()) {
     tiles.push_back(sheet_depth_);

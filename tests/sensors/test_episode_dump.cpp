@@ -82,3 +82,25 @@ TEST(EpisodeDump, ContactSheetOnlyWhenThereIsAFrame) {
   EXPECT_TRUE(fs::exists(dir / "contact_sheet.png"));
   fs::remove_all(dir);
 }
+
+// A disk that fills up under the dump's CSV streams (here ft.csv points at /dev/full): finish()
+// names the file instead of leaving it cut short without a word.
+TEST(EpisodeDump, AStreamThatCannotBeWrittenIsAnError) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this machine";
+  const fs::path dir = fs::path(::testing::TempDir()) / "twin_episode_dump_full";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::create_symlink("/dev/full", dir / "ft.csv");
+  {
+    EpisodeDump dump(dir.string(), 1.0);
+    dump.onWrench(WrenchMsg{}, 4000);
+    try {
+      dump.finish();
+      ADD_FAILURE() << "expected an InputError";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("ft.csv"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("is the disk full?"), std::string::npos) << e.what();
+    }
+  }
+  fs::remove_all(dir);
+}
