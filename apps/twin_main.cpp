@@ -1,5 +1,8 @@
 // twin: the command line of the flexible-grasping digital twin.
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <exception>
 #include <iostream>
 
@@ -12,7 +15,21 @@
 #include "apps/calibrate_command.h"
 #endif
 
-int main(int argc, char** argv) {
+namespace {
+
+/// What a command printed to stdout (a catalog, a prediction's CSV) is its result: when it could not
+/// all be written (`twin catalog > file` on a full disk), say so and fail, rather than exit 0 with a
+/// cut-short file.
+int withStdoutWritten(int rc) {
+  std::cout.flush();
+  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
+  if (!failed) return rc;
+  std::cerr << "twin: error: cannot write the standard output (" << std::strerror(errno)
+            << "; is the disk full?): what was printed is incomplete" << std::endl;
+  return rc == 0 ? 2 : rc;
+}
+
+int runCommandLine(int argc, char** argv) {
   CLI::App app{"Flexible-grasping digital twin (UR5e + gripper + soft objects in Bullet)"};
   app.require_subcommand(1);
   twin::addRunCommand(app);
@@ -41,3 +58,7 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return withStdoutWritten(runCommandLine(argc, argv)); }

@@ -290,6 +290,17 @@ TEST(TwinCommandLine, UsageErrorsExitWithTwoAndSayWhatWasExpected) {
   EXPECT_NE(out.find("--max-duration requires --method"), std::string::npos) << out;
 }
 
+// What a command prints is its result (`twin catalog > categories.txt`): an stdout that cannot
+// take it all (a full disk, here /dev/full) is an error, not exit 0 with a cut-short file.
+TEST(TwinCommandLine, StdoutThatCannotBeWrittenIsAnError) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this machine";
+  std::string out;
+  EXPECT_EQ(runShell("bash -c '" + std::string(TWIN_TWIN_EXE) + " catalog > /dev/full'", &out), 2) << out;
+  EXPECT_NE(out.find("cannot write the standard output (No space left on device"), std::string::npos) << out;
+  EXPECT_EQ(runShell("bash -c '" + std::string(TWIN_TWIN_EXE) + " catalog > /dev/null'", &out), 0) << out;
+  EXPECT_EQ(out.find("cannot write"), std::string::npos) << out;
+}
+
 // A folder or an empty file given as the scenario is bad input (2), named, not an internal error.
 TEST(TwinRun, FolderOrEmptyFileAsScenarioIsBadInput) {
   const fs::path dir = freshDir("twin_run_notafile");
