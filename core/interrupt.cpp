@@ -21,15 +21,28 @@ extern "C" void onInterrupt(int sig) {
 
 }  // namespace
 
-InterruptScope::InterruptScope() {
-  TWIN_DEMAND(!g_active, "one InterruptScope at a time");
-  g_signal = 0;
+namespace {
+
+// Handles `sig` unless it arrived ignored: a shell starts background jobs (`twin run ... &` in a
+// script) with SIGINT ignored, so that the terminal's Ctrl-C leaves them running, and nohup does
+// the same for SIGHUP; they keep that.
+void handleUnlessIgnored(int sig, struct sigaction* previous) {
+  sigaction(sig, nullptr, previous);
+  if (previous->sa_handler == SIG_IGN) return;
   struct sigaction action {};
   action.sa_handler = onInterrupt;
   sigemptyset(&action.sa_mask);
   action.sa_flags = SA_RESTART;  // reads and writes under way (worker threads included) carry on
-  sigaction(SIGINT, &action, &g_previous_int);
-  sigaction(SIGTERM, &action, &g_previous_term);
+  sigaction(sig, &action, nullptr);
+}
+
+}  // namespace
+
+InterruptScope::InterruptScope() {
+  TWIN_DEMAND(!g_active, "one InterruptScope at a time");
+  g_signal = 0;
+  handleUnlessIgnored(SIGINT, &g_previous_int);
+  handleUnlessIgnored(SIGTERM, &g_previous_term);
   g_active = true;
 }
 

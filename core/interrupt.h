@@ -9,7 +9,8 @@
 namespace twin {
 
 /// Installs the handlers for its lifetime and restores the ones before it on destruction. One at a
-/// time (nesting is an internal error). The request flag starts cleared.
+/// time (nesting is an internal error). The request flag starts cleared. A signal the process was
+/// started with ignored (SIGINT in a script's background job) stays ignored.
 class InterruptScope {
  public:
   InterruptScope();

@@ -20,7 +20,10 @@ namespace {
 int interruptTwin(const fs::path& dir, const std::string& args, const std::string& marker, const std::string& signal,
                   std::string* log) {
   const fs::path err = dir / "stderr.log", script = dir / "interrupt.sh";
-  std::ofstream(script) << TWIN_TWIN_EXE << " " << args << " 2> '" << err.string() << "' &\n"
+  // Job control on (set -m): without it the shell starts the background job with SIGINT ignored,
+  // as for any script's background job, and twin keeps it ignored.
+  std::ofstream(script) << "set -m\n"
+                        << TWIN_TWIN_EXE << " " << args << " 2> '" << err.string() << "' &\n"
                         << "pid=$!\n"
                         << "for i in $(seq 1200); do\n"
                         << "  grep -q '" << marker << "' '" << err.string() << "' && break\n"

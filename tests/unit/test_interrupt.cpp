@@ -45,6 +45,23 @@ TEST(Interrupt, ScopeRestoresTheHandlerItFound) {
   std::signal(SIGINT, SIG_DFL);
 }
 
+// A script's background job starts with SIGINT ignored (so the terminal's Ctrl-C leaves it
+// running): it stays ignored in the scope and after it.
+TEST(Interrupt, AnIgnoredSignalStaysIgnored) {
+  std::signal(SIGINT, SIG_IGN);
+  {
+    const twin::InterruptScope scope;
+    ASSERT_EQ(std::raise(SIGINT), 0);
+    EXPECT_FALSE(twin::interruptRequested());
+    ASSERT_EQ(std::raise(SIGTERM), 0);  // not ignored: handled
+    EXPECT_TRUE(twin::interruptRequested());
+  }
+  struct sigaction now {};
+  sigaction(SIGINT, nullptr, &now);
+  EXPECT_EQ(now.sa_handler, SIG_IGN);
+  std::signal(SIGINT, SIG_DFL);
+}
+
 TEST(InterruptDeathTest, SecondSignalEndsTheProcessAtOnce) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   EXPECT_EXIT(
