@@ -117,6 +117,22 @@ TEST(CameraRenderer, StaticMeshesAreCachedAndDynamicOnesReuploaded) {
   EXPECT_THROW(r.render(scene, cam, {}, out), InvariantError);  // duplicate id
 }
 
+namespace {
+// A 160 x 120 D435i-like camera and a scene with several depths and background: a sphere 1 m away
+// in front of a plane at 2 m that leaves the image's edges empty.
+RenderCamera smallCamera() {
+  RenderCamera cam;
+  cam.intrinsics = d435iIntrinsics(160, 120);
+  return cam;
+}
+RenderScene sphereBeforeAPlane() {
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 2.0, 0.8, 0.5f));
+  scene.meshes.push_back(uvSphere(2, 0.15, Eigen::Vector3d(0.1, 0.05, 1.0), 24, 48));
+  return scene;
+}
+}  // namespace
+
 // The EGL device platform, the path an NVIDIA GPU takes, asked for by name: on a machine without a
 // GPU it takes Mesa's software device, so that the enumeration, the device's display, its context
 // and a render run here too. Both software, the images must equal the surfaceless platform's bit
@@ -130,11 +146,8 @@ TEST(CameraRenderer, DevicePlatformStartsAndRendersHeadless) {
   EXPECT_TRUE(device->fallbackReason().empty());
   std::printf("EGL device platform: GL_RENDERER %s, GL_VERSION %s\n", device->glRenderer().c_str(),
               device->glVersion().c_str());
-  RenderCamera cam;
-  cam.intrinsics = d435iIntrinsics(160, 120);
-  RenderScene scene = frontLitScene();
-  scene.meshes.push_back(square(1, 2.0, 0.8, 0.5f));
-  scene.meshes.push_back(uvSphere(2, 0.15, Eigen::Vector3d(0.1, 0.05, 1.0), 24, 48));
+  const RenderCamera cam = smallCamera();
+  const RenderScene scene = sphereBeforeAPlane();
   RenderOutput on_device, on_surfaceless;
   {
     MeshRenderer r(device);
@@ -158,11 +171,8 @@ TEST(CameraRenderer, DevicePlatformStartsAndRendersHeadless) {
 TEST(CameraRenderer, PortableDepthReadGivesTheSameImages) {
   MeshRenderer fast(sharedContext());
   MeshRenderer portable(sharedContext(), DepthReadFormat::kRgbaFloat);
-  RenderCamera cam;
-  cam.intrinsics = d435iIntrinsics(160, 120);
-  RenderScene scene = frontLitScene();
-  scene.meshes.push_back(square(1, 2.0, 0.8, 0.5f));
-  scene.meshes.push_back(uvSphere(2, 0.15, Eigen::Vector3d(0.1, 0.05, 1.0), 24, 48));
+  const RenderCamera cam = smallCamera();
+  const RenderScene scene = sphereBeforeAPlane();
   RenderOutput a, b;
   fast.render(scene, cam, {}, a);
   portable.render(scene, cam, {}, b);
