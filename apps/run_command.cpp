@@ -38,6 +38,7 @@ struct RunOptions {
   std::string dump_dir;  // empty: no sensors emulated, no images written
   std::string method;    // empty: the scripted grasp (known object pose); else the paper's stack or a baseline
   double max_duration_s = 25.0;
+  long seed = -1;  // --seed: replaces the scenario's seed when >= 0
 };
 
 /// Images already in a dump folder stay where this run writes none of the same name, so a folder
@@ -95,7 +96,10 @@ int run(const RunOptions& o) {
                          "expected seconds in [" + numberForMessage(kMinDuration_s) + ", " + numberForMessage(kMaxDuration_s) +
                              "], got " + numberForMessage(o.max_duration_s));
     }
-    const Scenario scenario = loadScenario(o.scenario);
+    Scenario scenario = loadScenario(o.scenario);
+    // Read at scene build (object.vary's draw) and by every noise stream, never at load: replacing
+    // it here is the same trial as a scenario file with this seed.
+    if (o.seed >= 0) scenario.seed = static_cast<std::uint64_t>(o.seed);
 #ifdef TWIN_HAVE_SENSORS
     // The sensors section is checked here, before anything is simulated or written, in every mode:
     // a mistake in it is an error even in a run that does not emulate the sensors.
@@ -212,6 +216,12 @@ void addRunCommand(CLI::App& app) {
                   "--method; the scripted grasp's length is its phases')")
       ->capture_default_str()
       ->needs(method);
+  constexpr long kMaxSeed = 1L << 62;
+  cmd->add_option("--seed", opts->seed,
+                  "Seed of this trial, replacing the scenario's 'seed' (a whole number in [0, 2^62], the range the scenario "
+                  "file takes): it drives the sensors' noise and the object drawn with object.vary; the same seed gives "
+                  "the same trace")
+      ->check(cli::integerIn(0, kMaxSeed, "a whole number in [0, " + std::to_string(kMaxSeed) + "]"));
   cmd->add_option("--dump", opts->dump_dir,
                   "Emulate the sensors and write their images and streams here: camera RGB/depth PNGs, both "
                   "GelSight images, ft.csv, tactile.csv and contact_sheet.png")
