@@ -9,10 +9,12 @@
 #include <csignal>
 #include <cstring>
 #include <memory>
+#include <vector>
 
 #include "apps/cli_checks.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/folder_lock.h"
 #include "core/interrupt.h"
 #include "sim/episode.h"
 
@@ -113,6 +115,14 @@ int run(const RunOptions& o) {
     if (!o.dump_dir.empty()) warnAboutEarlierDump(o.dump_dir);
     if (!std::filesystem::exists(o.out_dir)) made_out = o.out_dir;
     std::filesystem::create_directories(o.out_dir);
+    // One twin run per folder at a time (core/folder_lock.h), held until its files are in place.
+    std::vector<FolderLock> locks;
+    locks.reserve(2);
+    locks.emplace_back(o.out_dir, "--out");
+    if (!o.dump_dir.empty()) {
+      std::filesystem::create_directories(o.dump_dir);
+      if (!std::filesystem::equivalent(o.dump_dir, o.out_dir)) locks.emplace_back(o.dump_dir, "--dump");
+    }
     const std::filesystem::path dir(o.out_dir);
     trace_tmp = dir / "trace.csv.tmp";
     std::ofstream trace(trace_tmp);
