@@ -10,6 +10,7 @@ endif()
 file(GLOB TWIN_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(twin ${TWIN_APP_SOURCES})
 target_link_libraries(twin PRIVATE twin_sim CLI11::CLI11 Threads::Threads twin_warnings)
+target_compile_definitions(twin PRIVATE TWIN_VERSION="${PROJECT_VERSION}")  # twin --version
 if(TARGET twin_calibration)
   target_link_libraries(twin PRIVATE twin_calibration twin_calibration_sim)
   target_compile_definitions(twin PRIVATE TWIN_HAVE_CALIBRATION=1)

@@ -1,5 +1,7 @@
 #include "apps/bench_sensor_cost.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -77,8 +79,9 @@ void benchSensorCost(const std::string& scenario_path, int repeats) {
   const Scenario s = loadScenario(scenario_path);
   const SensorRigSettings settings =
       s.sensors ? loadSensorRigSettings(*s.sensors, s.physics.step_us) : defaultSensorRigSettings();
+  // The process's own folder: two benches at once (or two users) must not remove each other's dump.
   const std::filesystem::path dump_dir =
-      std::filesystem::temp_directory_path() / ("twin_bench_dump_" + std::to_string(s.seed));
+      std::filesystem::temp_directory_path() / ("twin_bench_dump_" + std::to_string(::getpid()));
   std::vector<double> off, on, dumped;
   long messages = 0;
   int camera_frames = 0, tactile_frames = 0;

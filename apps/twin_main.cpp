@@ -10,6 +10,7 @@
 #include "apps/catalog_command.h"
 #include "apps/run_command.h"
 #include "core/error.h"
+#include "sim/bullet_version.h"
 
 #ifdef TWIN_HAVE_CALIBRATION
 #include "apps/calibrate_command.h"
@@ -32,6 +33,15 @@ int withStdoutWritten(int rc) {
 int runCommandLine(int argc, char** argv) {
   CLI::App app{"Flexible-grasping digital twin (UR5e + gripper + soft objects in Bullet)"};
   app.require_subcommand(1);
+  // The engine beside the twin's own version: summaries record it, and a bug report needs both.
+  app.set_version_flag("--version", std::string("twin ") + TWIN_VERSION + " (Bullet " + twin::bulletVersionString() + ")");
+  app.footer(
+      "Exit codes (README.md, \"Exit codes\"):\n"
+      "  0    ran (for a trial, read summary.json's success)\n"
+      "  2    bad input: the message names the file, the field and what was expected; earlier outputs are kept\n"
+      "  3    simulation failure (NaN, runaway energy): reported, never counted as a success\n"
+      "  4    environment or internal error (e.g. no EGL display for the camera)\n"
+      "  130  interrupted by Ctrl-C (143: SIGTERM); twin run keeps the trace so far, writes no summary");
   twin::addRunCommand(app);
   twin::addBenchCommand(app);
   addCatalogCommand(app);
