@@ -123,6 +123,10 @@ int run(const RunOptions& o) {
       std::filesystem::create_directories(o.dump_dir);
       if (!std::filesystem::equivalent(o.dump_dir, o.out_dir)) locks.emplace_back(o.dump_dir, "--dump");
     }
+    for (const FolderLock& lock : locks)
+      if (!lock.whyUnlocked().empty())
+        std::cerr << "twin run: warning: " << lock.whyUnlocked() << "; going on without the lock that keeps a second "
+                  << "twin run out of the folder" << std::endl;
     const std::filesystem::path dir(o.out_dir);
     trace_tmp = dir / "trace.csv.tmp";
     std::ofstream trace(trace_tmp);

@@ -10,8 +10,10 @@ namespace twin {
 
 class FolderLock {
  public:
-  /// Locks the existing folder `path`. Throws InputError naming `path` and `option` (e.g. "--out")
-  /// when another process holds it, or when it cannot be opened.
+  /// Locks the folder `path`. Throws InputError naming `path` and `option` (e.g. "--out") when
+  /// another process holds the lock. A folder that cannot be locked at all (one that cannot be opened
+  /// for reading, a filesystem without flock) is not an error: writing there does not need the
+  /// lock, so the caller goes on unlocked and whyUnlocked() says why.
   FolderLock(const std::string& path, const std::string& option);
   FolderLock(FolderLock&& other) noexcept;
   FolderLock(const FolderLock&) = delete;
@@ -19,8 +21,12 @@ class FolderLock {
   FolderLock& operator=(FolderLock&&) = delete;
   ~FolderLock();
 
+  /// Empty when the lock is held; else what prevented it, for a warning.
+  const std::string& whyUnlocked() const { return why_unlocked_; }
+
  private:
   int fd_ = -1;
+  std::string why_unlocked_;
 };
 
 }  // namespace twin
