@@ -10,43 +10,14 @@
 #include <vector>
 
 #include "sensors/png_writer.h"
+#include "tests/sensors/png_test_reader.h"
 
 using namespace twin::sensors;
+using twin_png_test::Decoded;
+using twin_png_test::readPng;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Decoded {
-  png_uint_32 width = 0, height = 0;
-  int bit_depth = 0, colour_type = 0;
-  std::vector<std::vector<png_byte>> rows;
-};
-
-Decoded readPng(const std::string& path) {
-  Decoded d;
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw std::runtime_error("cannot open " + path);
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png_create_info_struct(png);
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_read_struct(&png, &info, nullptr);
-    std::fclose(f);
-    throw std::runtime_error("libpng failed on " + path);
-  }
-  png_init_io(png, f);
-  png_read_info(png, info);
-  d.width = png_get_image_width(png, info);
-  d.height = png_get_image_height(png, info);
-  d.bit_depth = png_get_bit_depth(png, info);
-  d.colour_type = png_get_color_type(png, info);
-  d.rows.assign(d.height, std::vector<png_byte>(png_get_rowbytes(png, info)));
-  std::vector<png_bytep> ptrs;
-  for (auto& r : d.rows) ptrs.push_back(r.data());
-  png_read_image(png, ptrs.data());
-  png_destroy_read_struct(&png, &info, nullptr);
-  std::fclose(f);
-  return d;
-}
 
 fs::path tempDir() {
   fs::path p = fs::temp_directory_path() / ("twin_png_test_" + std::to_string(::getpid()));
@@ -91,7 +62,7 @@ TEST(PngWriter, Depth16RoundTripIsExact) {
   EXPECT_EQ(d.colour_type, PNG_COLOR_TYPE_GRAY);
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
-      const std::uint16_t v = static_cast<std::uint16_t>((d.rows[y][2 * x] << 8) | d.rows[y][2 * x + 1]);
+      const std::uint16_t v = twin_png_test::grey16(d, x, y);
       ASSERT_EQ(v, depth[static_cast<std::size_t>(W * y + x)]) << y << "," << x;
     }
   fs::remove_all(dir);
