@@ -64,7 +64,7 @@ void warnAboutEarlierDump(const std::string& dump_dir) {
 void finishDump(EpisodeDump& dump) {
   const std::string sheet = dump.finish();
   std::cerr << "twin run: dumped " << dump.cameraFrames() << " camera frames, " << dump.tactileFrames()
-            << " tactile frames, ft.csv, tactile.csv and "
+            << " tactile frames, ft.csv, tactile.csv, camera.csv and "
             << (sheet.empty() ? std::string("no contact sheet (no frame was captured)") : sheet) << std::endl;
 }
 #endif
@@ -238,7 +238,7 @@ void addRunCommand(CLI::App& app) {
       ->check(cli::integerIn(0, kMaxSeed, "a whole number in [0, " + std::to_string(kMaxSeed) + "]"));
   cmd->add_option("--dump", opts->dump_dir,
                   "Emulate the sensors and write their images and streams here: camera RGB/depth PNGs, both "
-                  "GelSight images, ft.csv, tactile.csv and contact_sheet.png")
+                  "GelSight images, ft.csv, tactile.csv, camera.csv (intrinsics and pose per frame) and contact_sheet.png")
       ->check(cli::nonEmptyPath());
   cmd->callback([opts]() {
     const int rc = run(*opts);

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <utility>
 
+#include <Eigen/Geometry>
+
 #include "core/error.h"
 #include "sensors/depth_preview.h"
 
@@ -35,6 +37,9 @@ EpisodeDump::EpisodeDump(const std::string& dir, double expected_duration_s) : d
   tactile_csv_ = openCsv(dir + "/tactile.csv",
                          "capture_s,delivered_s,finger,in_contact,contact_area_mm2,centroid_x_mm,centroid_y_mm,"
                          "normal_force_estimate_N,max_indentation_mm,shear_x_mm,shear_y_mm,slip_indicator\n");
+  camera_csv_ = openCsv(dir + "/camera.csv",
+                        "frame,capture_s,delivered_s,rgb_file,depth_file,width_px,height_px,fx_px,fy_px,cx_px,cy_px,"
+                        "x_m,y_m,z_m,qw,qx,qy,qz\n");
 }
 
 void EpisodeDump::onWrench(const WrenchMsg& m, TimeUs delivered_us) {
@@ -64,11 +69,26 @@ void EpisodeDump::onTactile(const TactileMsg& m, TimeUs delivered_us) {
   }
 }
 
-void EpisodeDump::onCameraFrame(const CameraFrameMsg& m, TimeUs) {
-  const std::string s = stamp(camera_frames_++, m.capture_us);
+void EpisodeDump::onCameraFrame(const CameraFrameMsg& m, TimeUs delivered_us) {
+  const int index = camera_frames_++;
+  const std::string s = stamp(index, m.capture_us);
   const int w = m.intrinsics.width_px, h = m.intrinsics.height_px;
-  png_.writeRgb8(dir_ + "/camera/rgb_" + s + ".png", w, h, m.rgb);
-  png_.writeGrey16(dir_ + "/camera/depth_" + s + ".png", w, h, m.depth_mm);
+  const std::string rgb_file = "camera/rgb_" + s + ".png", depth_file = "camera/depth_" + s + ".png";
+  png_.writeRgb8(dir_ + "/" + rgb_file, w, h, m.rgb);
+  png_.writeGrey16(dir_ + "/" + depth_file, w, h, m.depth_mm);
+  // The frame's calibration as the controller got it: the pose X_WC of the optical frame (x right,
+  // y down, z forward) in the world, its rotation as a unit quaternion with qw >= 0 (one of the two
+  // that name it, always the same one).
+  Eigen::Quaterniond q(m.X_WC.rotation());
+  q.normalize();
+  if (q.w() < 0) q.coeffs() = -q.coeffs();
+  const Eigen::Vector3d p = m.X_WC.translation();
+  const CameraIntrinsics& k = m.intrinsics;
+  char line[512];
+  std::snprintf(line, sizeof line, "%d,%.4f,%.4f,%s,%s,%d,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n",
+                index, toSeconds(m.capture_us), toSeconds(delivered_us), rgb_file.c_str(), depth_file.c_str(), w, h,
+                k.fx, k.fy, k.cx, k.cy, p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z());
+  camera_csv_ << line;
   // Keep the frames nearest to evenly spaced times for the contact sheet, and one depth view.
   const double t = toSeconds(m.capture_us);
   const double next = duration_s_ * static_cast<double>(sheet_rgb_.size()) / (kSheetFrames - 1);
@@ -80,7 +100,8 @@ void EpisodeDump::onCameraFrame(const CameraFrameMsg& m, TimeUs) {
 std::string EpisodeDump::finish() {
   png_.finish();
   // A full disk fails the streams' writes silently: say so rather than leave cut-short CSVs unnoticed.
-  for (const auto& [csv, name] : {std::pair{&ft_csv_, "ft.csv"}, std::pair{&tactile_csv_, "tactile.csv"}}) {
+  for (const auto& [csv, name] :
+       {std::pair{&ft_csv_, "ft.csv"}, std::pair{&tactile_csv_, "tactile.csv"}, std::pair{&camera_csv_, "camera.csv"}}) {
     csv->flush();
     if (!*csv)
       throw InputError(dir_ + "/" + name, "",

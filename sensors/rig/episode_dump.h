@@ -1,8 +1,9 @@
 #pragma once
 // Image dumps of an episode, as delivered to the controller: the camera's RGB (8-bit PNG) and
 // depth (16-bit PNG, millimetres), both tactile images (PNG), the F/T stream and the tactile
-// pipeline's derived signals (CSV), each named by frame index and capture time; and at the end
-// one contact sheet (PNG) of the episode. The PNGs are compressed on a worker thread
+// pipeline's derived signals (CSV), each named by frame index and capture time; the camera's
+// calibration per frame (camera.csv: intrinsics and pose, what back-projecting a depth image
+// needs); and at the end one contact sheet (PNG) of the episode. The PNGs are compressed on a worker thread
 // (sensors/background_png_writer.h), so the dump costs the simulation thread little more than a copy.
 #include <fstream>
 #include <string>
@@ -32,7 +33,7 @@ class EpisodeDump : public MessageSink {
   std::string dir_;
   double duration_s_;
   sensors::BackgroundPngWriter png_;
-  std::ofstream ft_csv_, tactile_csv_;
+  std::ofstream ft_csv_, tactile_csv_, camera_csv_;
   int camera_frames_ = 0;
   int tactile_frames_[2] = {0, 0};
   std::vector<sensors::RgbImage> sheet_rgb_;

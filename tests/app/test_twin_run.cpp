@@ -258,6 +258,9 @@ TEST(TwinRun, DumpWritesEverySensorsImagesAndStreams) {
   }
   EXPECT_NEAR(static_cast<double>(rows), 2000 * T, 10) << T;
   EXPECT_EQ(slurp(dir / "d" / "tactile.csv").rfind("capture_s,delivered_s,finger,in_contact", 0), 0u);
+  const std::string cameras = slurp(dir / "d" / "camera.csv");  // a header and a row per camera frame
+  EXPECT_EQ(cameras.rfind("frame,capture_s,delivered_s,rgb_file,depth_file,", 0), 0u);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(cameras.begin(), cameras.end(), '\n')), frames + 1);
   fs::remove_all(dir);
 }
 

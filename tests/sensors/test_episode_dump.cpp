@@ -1,8 +1,11 @@
 // The dump's tactile.csv: a row per pad per frame, with the derived signals as delivered, and no
-// made-up value where the pipeline measured nothing.
+// made-up value where the pipeline measured nothing; its camera.csv: each frame's calibration.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <filesystem>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -59,6 +62,56 @@ TEST(EpisodeDump, TactileRowsLeaveTheCentroidEmptyWithoutContact) {
   EXPECT_EQ(rows[1], "0.0170,0.0290,0,0,0,,,0,0,0,0,0");
   EXPECT_EQ(rows[2], "0.0500,0.0620,1,1,12.5,1.5,-2.25,0.8,0.4,0,0,0");
   EXPECT_TRUE(fs::exists(dir / "tactile" / "left_0000_t000.0170s.png"));
+  fs::remove_all(dir);
+}
+
+// camera.csv gives what back-projecting a depth image needs, per frame: the intrinsics and the
+// optical frame's pose in the world, as the controller was given them, with the frame's files.
+TEST(EpisodeDump, CameraRowsCarryEachFramesCalibration) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "twin_episode_dump_camera";
+  fs::remove_all(dir);
+  CameraFrameMsg m;
+  m.capture_us = 33000;
+  m.intrinsics = {4, 3, 3.5, 3.25, 1.5, 1.0};
+  m.rgb.assign(4 * 3 * 3, 90);
+  m.depth_mm.assign(4 * 3, 500);
+  // A half-turn and more about a skew axis: the rotation's trace is negative, where a matrix's
+  // quaternion may come out with either sign.
+  m.X_WC = Eigen::Translation3d(0.1, -0.2, 0.6) * Eigen::AngleAxisd(3.0, Eigen::Vector3d(-1, -2, -3).normalized());
+  {
+    EpisodeDump dump(dir.string(), 1.0);
+    dump.onCameraFrame(m, 51000);
+    dump.finish();
+  }
+  const std::vector<std::string> rows = lines(dir / "camera.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0],
+            "frame,capture_s,delivered_s,rgb_file,depth_file,width_px,height_px,fx_px,fy_px,cx_px,cy_px,"
+            "x_m,y_m,z_m,qw,qx,qy,qz");
+  int frame = -1, w = 0, h = 0;
+  double capture = 0, delivered = 0, fx = 0, fy = 0, cx = 0, cy = 0, x = 0, y = 0, z = 0, qw = 0, qx = 0, qy = 0, qz = 0;
+  char rgb[128] = {}, depth[128] = {};
+  ASSERT_EQ(std::sscanf(rows[1].c_str(), "%d,%lf,%lf,%127[^,],%127[^,],%d,%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf",
+                        &frame, &capture, &delivered, rgb, depth, &w, &h, &fx, &fy, &cx, &cy, &x, &y, &z, &qw, &qx, &qy,
+                        &qz),
+            18)
+      << rows[1];
+  EXPECT_EQ(frame, 0);
+  EXPECT_DOUBLE_EQ(capture, 0.033);
+  EXPECT_DOUBLE_EQ(delivered, 0.051);
+  EXPECT_EQ(std::string(rgb), "camera/rgb_0000_t000.0330s.png");
+  EXPECT_EQ(std::string(depth), "camera/depth_0000_t000.0330s.png");
+  EXPECT_TRUE(fs::exists(dir / rgb));
+  EXPECT_TRUE(fs::exists(dir / depth));
+  EXPECT_EQ(w, 4);
+  EXPECT_EQ(h, 3);
+  EXPECT_DOUBLE_EQ(fx, 3.5);
+  EXPECT_DOUBLE_EQ(fy, 3.25);
+  EXPECT_DOUBLE_EQ(cx, 1.5);
+  EXPECT_DOUBLE_EQ(cy, 1.0);
+  EXPECT_GE(qw, 0.0);
+  const Eigen::Isometry3d X_WC = Eigen::Translation3d(x, y, z) * Eigen::Quaterniond(qw, qx, qy, qz);
+  EXPECT_LT((X_WC.matrix() - m.X_WC.matrix()).cwiseAbs().maxCoeff(), 1e-8) << rows[1];
   fs::remove_all(dir);
 }
 
