@@ -36,7 +36,8 @@ EpisodeDump::EpisodeDump(const std::string& dir, double expected_duration_s) : d
   ft_csv_ = openCsv(dir + "/ft.csv", "capture_s,delivered_s,fx_N,fy_N,fz_N,tx_Nm,ty_Nm,tz_Nm,saturated\n");
   tactile_csv_ = openCsv(dir + "/tactile.csv",
                          "capture_s,delivered_s,finger,in_contact,contact_area_mm2,centroid_x_mm,centroid_y_mm,"
-                         "normal_force_estimate_N,max_indentation_mm,shear_x_mm,shear_y_mm,slip_indicator\n");
+                         "normal_force_estimate_N,max_indentation_mm,shear_x_mm,shear_y_mm,slip_indicator,file,"
+                         "mm_per_px\n");
   camera_csv_ = openCsv(dir + "/camera.csv",
                         "frame,capture_s,delivered_s,rgb_file,depth_file,width_px,height_px,fx_px,fy_px,cx_px,cy_px,"
                         "x_m,y_m,z_m,qw,qx,qy,qz\n");
@@ -52,16 +53,18 @@ void EpisodeDump::onWrench(const WrenchMsg& m, TimeUs delivered_us) {
 
 void EpisodeDump::onTactile(const TactileMsg& m, TimeUs delivered_us) {
   const int f = m.finger == 0 ? 0 : 1;
-  const std::string name = std::string(f == 0 ? "left_" : "right_") + stamp(tactile_frames_[f]++, m.capture_us) + ".png";
-  png_.writeRgb8(dir_ + "/tactile/" + name, m.width_px, m.height_px, m.rgb);
+  const std::string file =
+      "tactile/" + std::string(f == 0 ? "left_" : "right_") + stamp(tactile_frames_[f]++, m.capture_us) + ".png";
+  png_.writeRgb8(dir_ + "/" + file, m.width_px, m.height_px, m.rgb);
   // Without contact there is no centroid: its cells stay empty, since (0, 0) is the field's centre.
   char centroid[64] = ",";
   if (m.in_contact)
     std::snprintf(centroid, sizeof centroid, "%.4g,%.4g", m.contact_centroid_mm.x(), m.contact_centroid_mm.y());
-  char line[320];
-  std::snprintf(line, sizeof line, "%.4f,%.4f,%d,%d,%.4g,%s,%.4g,%.4g,%.4g,%.4g,%.4g\n", toSeconds(m.capture_us),
+  char line[448];
+  std::snprintf(line, sizeof line, "%.4f,%.4f,%d,%d,%.4g,%s,%.4g,%.4g,%.4g,%.4g,%.4g,%s,%.9g\n", toSeconds(m.capture_us),
                 toSeconds(delivered_us), f, m.in_contact ? 1 : 0, m.contact_area_mm2, centroid, m.normal_force_estimate_N,
-                m.max_indentation_mm, m.mean_shear_mm.x(), m.mean_shear_mm.y(), m.slip_indicator);
+                m.max_indentation_mm, m.mean_shear_mm.x(), m.mean_shear_mm.y(), m.slip_indicator, file.c_str(),
+                m.mm_per_px);
   tactile_csv_ << line;
   if (m.normal_force_estimate_N > strongest_force_N_[f]) {
     strongest_force_N_[f] = m.normal_force_estimate_N;
