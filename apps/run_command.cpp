@@ -13,6 +13,7 @@
 
 #include "apps/cli_checks.h"
 #include "core/atomic_file.h"
+#include "core/config_overrides.h"
 #include "core/error.h"
 #include "core/folder_lock.h"
 #include "core/interrupt.h"
@@ -41,6 +42,7 @@ struct RunOptions {
   std::string method;    // empty: the scripted grasp (known object pose); else the paper's stack or a baseline
   double max_duration_s = 25.0;
   long seed = -1;  // --seed: replaces the scenario's seed when >= 0
+  std::vector<std::string> set;  // --set KEY=VALUE, in order
 };
 
 /// Images already in a dump folder stay where this run writes none of the same name, so a folder
@@ -71,6 +73,7 @@ void finishDump(EpisodeDump& dump) {
 
 int run(const RunOptions& o) {
   const InterruptScope interrupt_scope;  // Ctrl-C ends the trial early and keeps what it produced
+  std::vector<ConfigOverride> overrides;  // --set, parsed before anything else
   std::filesystem::path trace_tmp;  // set once opened; removed again if the run fails
   std::filesystem::path made_out;   // the --out folder, if this run made it; removed again if the run fails and it is empty
   auto fail = [&](const std::string& message, int rc) {
@@ -98,7 +101,8 @@ int run(const RunOptions& o) {
                          "expected seconds in [" + numberForMessage(kMinDuration_s) + ", " + numberForMessage(kMaxDuration_s) +
                              "], got " + numberForMessage(o.max_duration_s));
     }
-    Scenario scenario = loadScenario(o.scenario);
+    for (const std::string& text : o.set) overrides.push_back(parseConfigOverride(text, "--set"));
+    Scenario scenario = loadScenario(o.scenario, overrides, "--set");
     // Read at scene build (object.vary's draw) and by every noise stream, never at load: replacing
     // it here is the same trial as a scenario file with this seed.
     if (o.seed >= 0) scenario.seed = static_cast<std::uint64_t>(o.seed);
@@ -195,7 +199,8 @@ int run(const RunOptions& o) {
               << (dir / "summary.json").string() << " and trace.csv" << std::endl;
     return s.sim_failure ? 3 : 0;
   } catch (const InputError& e) {
-    return fail(namingFile(e, o.scenario).what(), 2);  // e.g. an object out of the arm's reach
+    // Named by the file, or by the --set that gave the field its value.
+    return fail(namingFile(namingOverride(e, overrides, "--set"), o.scenario).what(), 2);
   } catch (const std::filesystem::filesystem_error& e) {
     // An output folder that cannot be made or written (--out or --dump under a file, no permission).
     return fail(e.path1().string() + ": " + e.code().message() +
@@ -236,6 +241,11 @@ void addRunCommand(CLI::App& app) {
                   "file takes): it drives the sensors' noise and the object drawn with object.vary; the same seed gives "
                   "the same trace")
       ->check(cli::integerIn(0, kMaxSeed, "a whole number in [0, " + std::to_string(kMaxSeed) + "]"));
+  cmd->add_option("--set", opts->set,
+                  "Change one field of the scenario, KEY=VALUE with KEY its dotted path (e.g. --set grasp.grasp_force_N=5, "
+                  "--set object.size_m=[0.06,0.06,0.06]); repeat for more. Checked as the same value in the file would be; "
+                  "summary.json lists them under 'overrides'")
+      ->allow_extra_args(false);  // one KEY=VALUE per --set, so the scenario after it stays the scenario
   cmd->add_option("--dump", opts->dump_dir,
                   "Emulate the sensors and write their images and streams here: camera RGB/depth PNGs, both "
                   "GelSight images, ft.csv, tactile.csv, camera.csv (intrinsics and pose per frame) and contact_sheet.png")

@@ -53,6 +53,8 @@ class ConfigNode {
   void allowOnly(std::initializer_list<const char*> allowed) const;
 
   const std::string& file() const { return file_; }
+  /// The YAML under this node (for a reader that edits a copy: core/config_overrides.h).
+  const YAML::Node& yaml() const { return node_; }
   /// Dotted path of this node, e.g. "object.material".
   const std::string& path() const { return path_; }
   std::string fieldPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }

@@ -25,6 +25,11 @@ class JsonObject {
   JsonObject& add(const std::string& key, const std::string& v) { return raw(key, quote(v)); }
   JsonObject& add(const std::string& key, const char* v) { return raw(key, quote(v)); }
   JsonObject& add(const std::string& key, const JsonObject& v) { return raw(key, v.str()); }
+  JsonObject& add(const std::string& key, const std::vector<std::string>& texts) {
+    std::string list = "[";
+    for (std::size_t i = 0; i < texts.size(); ++i) list += (i ? ", " : "") + quote(texts[i]);
+    return raw(key, list + "]");
+  }
   std::string str() const {
     std::string s = "{";
     for (std::size_t i = 0; i < fields_.size(); ++i)
@@ -36,6 +41,12 @@ class JsonObject {
     for (char c : v) {
       if (c == '"' || c == '\\') q += '\\';
       if (c == '\n') { q += "\\n"; continue; }
+      if (static_cast<unsigned char>(c) < 0x20) {  // JSON allows no raw control character in a string
+        char esc[8];
+        std::snprintf(esc, sizeof esc, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+        q += esc;
+        continue;
+      }
       q += c;
     }
     return q + "\"";

@@ -28,7 +28,9 @@ void writeTraceHeader(std::ostream& out) {
 
 std::string EpisodeSummary::toJson() const {
   JsonObject j;
-  j.add("scenario", scenario).add("seed", static_cast<unsigned long long>(seed)).add("success", success);
+  j.add("scenario", scenario).add("seed", static_cast<unsigned long long>(seed));
+  if (!overrides.empty()) j.add("overrides", overrides);  // absent when the file alone gives the trial
+  j.add("success", success);
   j.add("sim_failure", sim_failure).add("failure_reason", failure_reason).add("sim_time_s", sim_time_s);
   j.add("wall_time_s", wall_time_s).add("real_time_factor", real_time_factor).add("lift_height_m", lift_height_m);
   j.add("slip_m", slip_m).add("peak_contact_pressure_kPa", peak_contact_pressure_kPa);
@@ -52,6 +54,7 @@ std::string EpisodeSummary::toJson() const {
 void describeTrial(const Scenario& scenario, const GraspScene& scene, EpisodeSummary& sum) {
   sum.scenario = scenario.name;
   sum.seed = scenario.seed;
+  sum.overrides = scenario.overrides;
   sum.object_nodes = scene.object().nodeCount();
   sum.substeps = scene.world().settings().substeps;
   sum.physics_rate_hz = 1.0 / scene.world().stepSeconds();

@@ -3,6 +3,7 @@
 // scripted grasp, records a deterministic trace and measures the outcome from ground truth.
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "sim/scenario.h"
 
@@ -11,6 +12,7 @@ namespace twin {
 struct EpisodeSummary {
   std::string scenario;
   std::uint64_t seed = 0;
+  std::vector<std::string> overrides;  ///< the scenario's fields changed on the command line (Scenario::overrides)
   bool success = false;
   bool sim_failure = false;
   /// Ended early by Ctrl-C or SIGTERM (core/interrupt.h): not a trial result, so nothing reports it as one.

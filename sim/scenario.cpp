@@ -203,4 +203,10 @@ Scenario parseScenario(const ConfigNode& root) {
 
 Scenario loadScenario(const std::string& path) { return parseScenario(ConfigNode::loadFile(path)); }
 
+Scenario loadScenario(const std::string& path, const std::vector<ConfigOverride>& overrides, const std::string& option) {
+  Scenario s = parseScenario(loadConfigWithOverrides(path, overrides, option));
+  for (const ConfigOverride& o : overrides) s.overrides.push_back(o.text());
+  return s;
+}
+
 }  // namespace twin

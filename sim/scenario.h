@@ -5,8 +5,10 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/config.h"
+#include "core/config_overrides.h"
 #include "core/time.h"
 #include "sim/physics_settings.h"
 #include "sim/soft_material.h"
@@ -55,6 +57,9 @@ struct Scenario {
   std::string source_file;
   std::string name = "scenario";     ///< without `name`: the file's stem
   std::uint64_t seed = 1;
+  /// Fields changed on the command line ("grasp.grasp_force_N=5", core/config_overrides.h), in
+  /// order; the summary records them, since the file alone no longer gives the trial.
+  std::vector<std::string> overrides;
   PhysicsSettings physics;
   bool auto_substeps = true;         ///< substeps from the object's stable step (sim/stable_step.h)
   std::string robot_urdf;            ///< absolute path
@@ -79,6 +84,8 @@ ObjectCatalog loadObjectCatalogFor(const ObjectSpec& object);
 
 /// Loads and validates a scenario file; errors name the file, the field and what was expected.
 Scenario loadScenario(const std::string& path);
+/// Same with fields changed first (`option` names where they came from in errors, e.g. "--set").
+Scenario loadScenario(const std::string& path, const std::vector<ConfigOverride>& overrides, const std::string& option);
 /// Same from an already parsed root node (for tests and embedded scenarios).
 Scenario parseScenario(const ConfigNode& root);
 

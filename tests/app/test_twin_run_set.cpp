@@ -1,0 +1,76 @@
+// `twin run --set KEY=VALUE` is the trial of the scenario file with that field changed, trace for
+// trace; the summary lists the overrides (the file alone no longer gives the trial); a bad override
+// is an error that names it, before anything is written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tests/app/twin_cli_fixture.h"
+
+using namespace twin_cli_test;
+
+namespace {
+
+fs::path writeScenario(const fs::path& dir, const std::string& file, const std::string& object_extra) {
+  std::ofstream(dir / file) << "name: set\nseed: 3\nrobot:\n  urdf: " << TWIN_SOURCE_DIR
+                            << "/assets/robots/ur5e_gripper.urdf\nobject:\n  category: foam_ball\n" << object_extra;
+  return dir / file;
+}
+
+// A closed-loop trial of 0.05 s: the object's position is in the trace from its first row.
+std::string shortTrial(const fs::path& scenario, const fs::path& out, const std::string& extra = "") {
+  return "run " + scenario.string() + " --out " + out.string() + " --method full --max-duration 0.05 " + extra;
+}
+
+}  // namespace
+
+TEST(TwinRunSet, AnOverrideIsTheTrialOfTheFileWithThatValue) {
+  const fs::path dir = freshDir("twin_run_set");
+  const fs::path base = writeScenario(dir, "base.yaml", "");
+  const fs::path moved = writeScenario(dir, "moved.yaml", "  position_xy_m: [-0.44, -0.12]\n");
+  std::string out;
+  // The second override adds a section the file does not have (at its default value).
+  ASSERT_EQ(runTwin(shortTrial(base, dir / "set", "--set 'object.position_xy_m=[-0.44, -0.12]' --set table.friction=0.6"), &out), 0)
+      << out;
+  ASSERT_EQ(runTwin(shortTrial(moved, dir / "file"), &out), 0) << out;
+  ASSERT_EQ(runTwin(shortTrial(base, dir / "own"), &out), 0) << out;
+  const std::string trace = slurp(dir / "set" / "trace.csv");
+  EXPECT_EQ(trace, slurp(dir / "file" / "trace.csv"));
+  EXPECT_NE(trace, slurp(dir / "own" / "trace.csv")) << "the override must reach the trial, or this test proves nothing";
+  EXPECT_NE(slurp(dir / "set" / "summary.json")
+                .find("\"overrides\": [\"object.position_xy_m=[-0.44, -0.12]\", \"table.friction=0.6\"]"),
+            std::string::npos)
+      << slurp(dir / "set" / "summary.json");
+  EXPECT_EQ(slurp(dir / "file" / "summary.json").find("overrides"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(TwinRunSet, ABadOverrideNamesItselfAndWritesNothing) {
+  const fs::path dir = freshDir("twin_run_bad_set");
+  const fs::path base = writeScenario(dir, "base.yaml", "");
+  seedEarlierOutputs(dir / "o");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"grasp.grasp_forc_N=2", "'--set grasp.grasp_forc_N=2': unknown key; allowed keys here are {"},
+      {"grasp.grasp_force_N=-3", "'--set grasp.grasp_force_N=-3': expected a number in [0.05, 235], found -3"},
+      {"object.size_m=[0.06,0.06]", "'--set object.size_m=[0.06,0.06]': expected a list of 3 numbers"},
+      {"sensors.camera.rgb.light_scale=9", "'--set sensors.camera.rgb.light_scale=9': expected a number in [0.2, 2]"},
+      {"name.x=1", "'--set name.x=1': 'name' is a value in the scenario, not a section of fields"},
+      {"controller.slip_gain=[1", "'--set controller.slip_gain=[1': the value is not YAML"},
+      {"grasp..x=1", "'--set': expected KEY=VALUE"},
+      {"grasp.hold_s=", "no value after '='"},
+      {"hold_s", "no '='"},
+  };
+  for (const auto& [arg, expected] : cases) {
+    std::string out;
+    EXPECT_EQ(runTwin(shortTrial(base, dir / "o", "--set '" + arg + "'"), &out), 2) << arg << ": " << out;
+    EXPECT_NE(out.find(expected), std::string::npos) << arg << ": " << out;
+    EXPECT_EQ(out.find("(line "), std::string::npos) << "an override is not on a line of the file: " << out;
+  }
+  EXPECT_EQ(slurp(dir / "o" / "summary.json"), kEarlierSummary);
+  EXPECT_FALSE(fs::exists(dir / "o" / "trace.csv"));
+  fs::remove_all(dir);
+}
