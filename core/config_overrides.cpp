@@ -71,7 +71,10 @@ ConfigNode loadConfigWithOverrides(const std::string& path, const std::vector<Co
 InputError namingOverride(const InputError& e, const std::vector<ConfigOverride>& overrides, const std::string& option) {
   for (auto o = overrides.rbegin(); o != overrides.rend(); ++o) {
     const std::string& f = e.field();
-    if (f != o->key && f.rfind(o->key + ".", 0) != 0) continue;
+    // The field itself, one inside it (the override's value is a map), or a section on its path
+    // (which the override may have made: --set name.x=1 turns the name into a map).
+    const bool inside = f.rfind(o->key + ".", 0) == 0, on_path = o->key.rfind(f + ".", 0) == 0;
+    if (f != o->key && !inside && !on_path) continue;
     // "(line 12)" or "(in 'grasp' at line 3)" would point into the file, where this value is not.
     static const std::regex file_line(R"( \((line \d+|in '[^']*' at line \d+)\)$)");
     return InputError("command line", option + " " + o->text(),

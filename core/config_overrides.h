@@ -32,8 +32,8 @@ void applyConfigOverrides(YAML::Node& root, const std::vector<ConfigOverride>& o
 ConfigNode loadConfigWithOverrides(const std::string& path, const std::vector<ConfigOverride>& overrides,
                                    const std::string& option);
 
-/// `e` named by the last override whose field it is about (the field or one inside it), with the
-/// file's line left out; `e` itself when it is about no overridden field.
+/// `e` named by the last override whose field it is about (the field, one inside it, or a section
+/// on its path), with the file's line left out; `e` itself when it is about no overridden field.
 InputError namingOverride(const InputError& e, const std::vector<ConfigOverride>& overrides, const std::string& option);
 
 }  // namespace twin

@@ -34,7 +34,7 @@ class HeldFolder {
 };
 
 std::string shortClosedLoop(const fs::path& out, const std::string& extra = "") {
-  return "run " + defaultScenario() + " --out " + out.string() + " --method full --max-duration 0.05 " + extra;
+  return shortClosedLoopRun(defaultScenario(), out, 0.05, extra);
 }
 
 }  // namespace

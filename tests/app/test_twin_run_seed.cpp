@@ -13,15 +13,13 @@ using namespace twin_cli_test;
 namespace {
 
 // A catalog object drawn from its category's ranges by the seed (object.vary), so that the trace
-// depends on the seed from its first row; a closed-loop trial of 0.1 s keeps the runs short.
+// depends on the seed from its first row.
 fs::path writeVaryingScenario(const fs::path& dir, const std::string& file, int seed) {
-  std::ofstream(dir / file) << "name: vary\nseed: " << seed << "\nrobot:\n  urdf: " << TWIN_SOURCE_DIR
-                            << "/assets/robots/ur5e_gripper.urdf\nobject:\n  category: foam_ball\n  vary: true\n";
-  return dir / file;
+  return writeCatalogScenario(dir, file, seed, "  vary: true\n");
 }
 
 std::string shortTrial(const fs::path& scenario, const fs::path& out, const std::string& extra = "") {
-  return "run " + scenario.string() + " --out " + out.string() + " --method full --max-duration 0.1 " + extra;
+  return shortClosedLoopRun(scenario, out, 0.1, extra);
 }
 
 }  // namespace

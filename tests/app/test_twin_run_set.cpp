@@ -16,14 +16,11 @@ using namespace twin_cli_test;
 namespace {
 
 fs::path writeScenario(const fs::path& dir, const std::string& file, const std::string& object_extra) {
-  std::ofstream(dir / file) << "name: set\nseed: 3\nrobot:\n  urdf: " << TWIN_SOURCE_DIR
-                            << "/assets/robots/ur5e_gripper.urdf\nobject:\n  category: foam_ball\n" << object_extra;
-  return dir / file;
+  return writeCatalogScenario(dir, file, 3, object_extra);
 }
 
-// A closed-loop trial of 0.05 s: the object's position is in the trace from its first row.
 std::string shortTrial(const fs::path& scenario, const fs::path& out, const std::string& extra = "") {
-  return "run " + scenario.string() + " --out " + out.string() + " --method full --max-duration 0.05 " + extra;
+  return shortClosedLoopRun(scenario, out, 0.05, extra);
 }
 
 }  // namespace
@@ -58,7 +55,8 @@ TEST(TwinRunSet, ABadOverrideNamesItselfAndWritesNothing) {
       {"grasp.grasp_force_N=-3", "'--set grasp.grasp_force_N=-3': expected a number in [0.05, 235], found -3"},
       {"object.size_m=[0.06,0.06]", "'--set object.size_m=[0.06,0.06]': expected a list of 3 numbers"},
       {"sensors.camera.rgb.light_scale=9", "'--set sensors.camera.rgb.light_scale=9': expected a number in [0.2, 2]"},
-      {"name.x=1", "'--set name.x=1': 'name' is a value in the scenario, not a section of fields"},
+      {"seed.x=1", "'--set seed.x=1': 'seed' is a value in the scenario, not a section of fields"},
+      {"name.x=1", "'--set name.x=1': field 'name': expected a string, found a map"},  // a section it made
       {"controller.slip_gain=[1", "'--set controller.slip_gain=[1': the value is not YAML"},
       {"grasp..x=1", "'--set': expected KEY=VALUE"},
       {"grasp.hold_s=", "no value after '='"},

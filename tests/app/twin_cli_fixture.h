@@ -61,4 +61,21 @@ inline fs::path writeShortScenario(const fs::path& dir) {
   return dir / "short.yaml";
 }
 
+/// A scenario of the catalog's foam ball, named after its file; `object_extra` adds lines to its
+/// object section (indented two spaces, e.g. "  vary: true\n").
+inline fs::path writeCatalogScenario(const fs::path& dir, const std::string& file, int seed,
+                                     const std::string& object_extra = "") {
+  std::ofstream(dir / file) << "seed: " << seed << "\nrobot:\n  urdf: " << TWIN_SOURCE_DIR
+                            << "/assets/robots/ur5e_gripper.urdf\nobject:\n  category: foam_ball\n" << object_extra;
+  return dir / file;
+}
+
+/// `twin run` arguments of a closed-loop trial of the full method ended after `seconds`: short
+/// enough for a test, and the object's pose is in its trace from the first row.
+inline std::string shortClosedLoopRun(const fs::path& scenario, const fs::path& out, double seconds,
+                                      const std::string& extra = "") {
+  return "run " + scenario.string() + " --out " + out.string() + " --method full --max-duration " +
+         std::to_string(seconds) + " " + extra;
+}
+
 }  // namespace twin_cli_test
