@@ -243,7 +243,7 @@ void addRunCommand(CLI::App& app) {
       ->check(cli::integerIn(0, kMaxSeed, "a whole number in [0, " + std::to_string(kMaxSeed) + "]"));
   cmd->add_option("--set", opts->set,
                   "Change one field of the scenario, KEY=VALUE with KEY its dotted path (e.g. --set grasp.grasp_force_N=5, "
-                  "--set object.size_m=[0.06,0.06,0.06]); repeat for more. Checked as the same value in the file would be; "
+                  "--set 'object.size_m=[0.06, 0.06, 0.06]', quoted for the shell); repeat for more. Checked as the same value in the file would be; "
                   "summary.json lists them under 'overrides'")
       ->allow_extra_args(false);  // one KEY=VALUE per --set, so the scenario after it stays the scenario
   cmd->add_option("--dump", opts->dump_dir,
