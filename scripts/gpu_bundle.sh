@@ -4,14 +4,14 @@
 # twin and the two camera benchmarks, stripped, and every shared library they load except the C
 # library's own (glibc must be 2.36 or newer there; the check prints its version first).
 #
-#   bash scripts/gpu_bundle.sh        # here, after scripts/build.sh (about 45 MB)
+#   bash scripts/gpu_bundle.sh        # here (builds first; about 42 MB)
 #
 # Then, in one call of the workplace's device tool, from the repository root there:
 #   run(command="bash scripts/gpu_camera_check.sh", carry=[".gpu_bundle"], timeout_s=420)
 # The bundle is in .gitignore: it is never committed, only carried.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[ -x build/apps/twin ] || bash scripts/build.sh
+bash scripts/build.sh  # incremental: the bundle is never older than the tree
 
 bundle=.gpu_bundle
 rm -rf "$bundle"
@@ -31,5 +31,5 @@ for binary in "$bundle"/bin/*; do ldd "$binary"; done | awk '/=> \// {print $3}'
       *) cp -L "$lib" "$bundle/lib/" ;;
     esac
   done
-git rev-parse --short HEAD > "$bundle/commit"
+git describe --always --dirty > "$bundle/commit"
 echo "gpu_bundle.sh: $(du -sh "$bundle" | cut -f1) in $bundle ($(ls "$bundle/lib" | wc -l) libraries), built from $(cat "$bundle/commit")"
