@@ -160,6 +160,7 @@ int run(const RunOptions& o) {
       SensorRig rig(sensors, scenario.seed, dump);
       std::cerr << "twin run: sensors on, camera rendered by " << rig.rendererName() << std::endl;
       s = runScriptedEpisode(scenario, trace, &std::cerr, &rig);
+      s.camera_renderer = rig.rendererName();
       finishDump(dump);
 #else
       throw InputError("command line", "--dump", "this build has no sensor emulators (configure with -DTWIN_WITH_SENSORS=ON)");

@@ -136,6 +136,7 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
   EpisodeSummary sum;
   describeTrial(scenario, scene, sum);
   sum.method = options.method;
+  sum.camera_renderer = rig.rendererName();
   trace << "t_s,state,q1,q2,q3,q4,q5,q6,tcp_x,tcp_y,tcp_z,finger_l_m,finger_r_m,pad_force_l_N,pad_force_r_N,"
            "obj_x,obj_y,obj_z,f_desired_N,f_measured_N,f_command_N,finger_motor_force_N,pose_err_mm,"
            "ref_err_x_mm,ref_err_y_mm,ref_err_z_mm,ref_err_deg,f_ext_x_N,f_ext_y_N,f_ext_z_N,slip_score,transition\n";

@@ -23,6 +23,7 @@ TEST(TwinRun, WritesTraceAndSummaryWithTheDocumentedKeys) {
                           "\"lift_height_m\"", "\"slip_m\"", "\"peak_contact_pressure_kPa\"", "\"max_indentation_mm\"",
                           "\"seed\": 3", "\"bullet_version\": \"3.24"})
     EXPECT_NE(summary.find(key), std::string::npos) << key << " missing in " << summary;
+  EXPECT_EQ(summary.find("camera_renderer"), std::string::npos) << "no sensor ran: " << summary;
   const std::string trace = slurp(dir / "o" / "trace.csv");
   EXPECT_EQ(trace.rfind("t_s,phase,", 0), 0u);
   EXPECT_GT(std::count(trace.begin(), trace.end(), '\n'), 500);
@@ -183,6 +184,10 @@ TEST(TwinRun, ClosedLoopTrialStoppedEarlyReportsNoErrorsAsNull) {
     EXPECT_NE(summary.find("\"" + std::string(key) + "\": null"), std::string::npos) << key << " in " << summary;
   EXPECT_NE(summary.find("\"success\": false"), std::string::npos) << summary;
   EXPECT_EQ(summary.find("grasp_force_N"), std::string::npos) << "the scripted plan's force is not a controller's";
+  // The closed loop sees the camera's depth: which renderer drew it is part of the trial's record.
+  const std::size_t renderer = summary.find("\"camera_renderer\": \"");
+  ASSERT_NE(renderer, std::string::npos) << summary;
+  EXPECT_NE(summary.find(" on the EGL ", renderer), std::string::npos) << summary;
   fs::remove_all(dir);
 }
 
@@ -228,6 +233,12 @@ TEST(TwinRun, DumpWritesEverySensorsImagesAndStreams) {
             0)
       << out;
   const std::string summary = slurp(dir / "o" / "summary.json");
+  // The renderer the run named on stderr is the one its summary records.
+  const std::string banner = "camera rendered by ";
+  const std::size_t named = out.find(banner);
+  ASSERT_NE(named, std::string::npos) << out;
+  const std::string renderer = out.substr(named + banner.size(), out.find('\n', named) - named - banner.size());
+  EXPECT_NE(summary.find("\"camera_renderer\": \"" + renderer + "\""), std::string::npos) << summary;
   const std::size_t at = summary.find("\"sim_time_s\": ");
   ASSERT_NE(at, std::string::npos) << summary;
   const double T = std::stod(summary.substr(at + 14));
