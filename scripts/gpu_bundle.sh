@@ -4,7 +4,7 @@
 # twin and the two camera benchmarks, stripped, and every shared library they load except the C
 # library's own (glibc must be 2.36 or newer there; the check prints its version first).
 #
-#   bash scripts/gpu_bundle.sh        # here (builds first; about 42 MB)
+#   bash scripts/gpu_bundle.sh        # here (builds first, then a reference run; about 43 MB)
 #
 # Then, in one call of the workplace's device tool, from the repository root there:
 #   run(command="bash scripts/gpu_camera_check.sh", carry=[".gpu_bundle"], timeout_s=420)
@@ -32,4 +32,8 @@ for binary in "$bundle"/bin/*; do ldd "$binary"; done | awk '/=> \// {print $3}'
     esac
   done
 git describe --always --dirty > "$bundle/commit"
+# The full method's closed loop on this machine's renderer, for the check to compare with NVIDIA's
+# (about a minute here).
+mkdir -p "$bundle/reference"
+"$bundle/bin/twin" run assets/scenarios/default_grasp.yaml --method full --out "$bundle/reference" 2>/dev/null
 echo "gpu_bundle.sh: $(du -sh "$bundle" | cut -f1) in $bundle ($(ls "$bundle/lib" | wc -l) libraries), built from $(cat "$bundle/commit")"
