@@ -48,7 +48,7 @@ class CameraCostProbe : public StepListener {
     triangles = camera_.renderer().lastTimings().triangles;
   }
   void finish(const GraspScene&) override {}
-  const std::string& renderer() const { return camera_.rendererName(); }
+  std::string renderer() const { return camera_.rendererAndPlatform(); }
 
   std::vector<double> wall_ms, cpu_ms, submit_ms, readback_ms, model_ms;
   std::size_t triangles = 0;

@@ -32,8 +32,7 @@ SensorRig::SensorRig(const SensorRigSettings& settings, std::uint64_t seed, Mess
   if (settings.camera_enabled) {
     camera_worker_.wait(camera_worker_.submit([this] {
       camera_ = std::make_unique<sensors::RgbdCamera>(settings_.camera);
-      // Which platform as well as which renderer: llvmpipe runs under both surfaceless and device.
-      renderer_name_ = camera_->rendererName() + " on the EGL " + camera_->renderer().context().platform() + " platform";
+      renderer_name_ = camera_->rendererAndPlatform();
     }));
   }
 }
