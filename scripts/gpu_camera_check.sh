@@ -52,8 +52,15 @@ echo "libraries found outside the bundle (expected: the C library's and the mach
 ldd "$bundle/bin/twin" | grep '=> /' | grep -v "$bundle/" | sed 's/^/  /'
 "$bundle/bin/twin" --version
 
-# TWIN_EGL_PLATFORM is left to `auto`: it takes the EGL device platform when an NVIDIA device is
-# enumerated, so the renderer line of each step shows what was chosen.
+# TWIN_EGL_PLATFORM is left to `auto`, which takes the EGL device platform when an NVIDIA device is
+# enumerated (the renderer line of each step shows what was chosen). Should auto not find it on a
+# machine with an NVIDIA GPU, the steps force the device platform rather than spend the one call.
+chosen=$("$bundle/bin/twin_bench_gl_floor" --frames 1 2>&1 | grep -o 'platform=[a-z]*' | head -1)
+echo "auto chose: ${chosen:-no platform (the floor benchmark failed; its error follows in the first step)}"
+if command -v nvidia-smi >/dev/null && [ "$chosen" != platform=device ] && [ -z "${TWIN_EGL_PLATFORM:-}" ]; then
+  export TWIN_EGL_PLATFORM=device
+  echo "an NVIDIA GPU is here but auto did not take the device platform: TWIN_EGL_PLATFORM=device for every step"
+fi
 step 60 "the driver's floor (targets filled and read back)" "${pin[@]}" "$bundle/bin/twin_bench_gl_floor" --frames 200
 step 180 "camera on the twin's own scene" "${pin[@]}" "$bundle/bin/twin" bench --max-nodes 10 --skip-grasp --camera \
   --scenario assets/scenarios/default_grasp.yaml
