@@ -7,7 +7,7 @@
 #   bash scripts/gpu_bundle.sh        # here (builds first, then a reference run; about 43 MB)
 #
 # Then, in one call of the workplace's device tool, from the repository root there:
-#   run(command="bash scripts/gpu_camera_check.sh", carry=[".gpu_bundle"], timeout_s=420)
+#   run(command="bash scripts/gpu_camera_check.sh", carry=[".gpu_bundle"], timeout_s=600)
 # The bundle is in .gitignore: it is never committed, only carried.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -35,5 +35,10 @@ git describe --always --dirty > "$bundle/commit"
 # The full method's closed loop on this machine's renderer, for the check to compare with NVIDIA's
 # (about a minute here).
 mkdir -p "$bundle/reference"
-"$bundle/bin/twin" run assets/scenarios/default_grasp.yaml --method full --out "$bundle/reference" 2>/dev/null
+if ! "$bundle/bin/twin" run assets/scenarios/default_grasp.yaml --method full --out "$bundle/reference" \
+    > "$bundle/reference/run.log" 2>&1; then
+  tail -5 "$bundle/reference/run.log"
+  echo "gpu_bundle.sh: the reference run failed (log above, in full in $bundle/reference/run.log)"
+  exit 1
+fi
 echo "gpu_bundle.sh: $(du -sh "$bundle" | cut -f1) in $bundle ($(ls "$bundle/lib" | wc -l) libraries), built from $(cat "$bundle/commit")"
