@@ -51,7 +51,9 @@ class RgbdCamera {
   const std::string& rendererName() const { return context_->glRenderer(); }
   /// GL_RENDERER and the EGL platform, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) on the EGL surfaceless
   /// platform": llvmpipe runs under both surfaceless and device, so the renderer alone is ambiguous.
-  std::string rendererAndPlatform() const { return context_->glRenderer() + " on the EGL " + context_->platform() + " platform"; }
+  std::string rendererAndPlatform() const {
+    return context_->glRenderer() + " on the EGL " + context_->platform() + " platform";
+  }
 
  private:
   std::shared_ptr<EglContext> context_;

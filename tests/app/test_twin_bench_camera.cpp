@@ -34,7 +34,8 @@ TEST(TwinBenchCamera, HeadingNamesRendererAndPlatformAndRowsAreMeasured) {
   ASSERT_NE(heading, std::string::npos) << out;
   const std::string line = out.substr(heading, out.find('\n', heading) - heading);
   EXPECT_NE(line.find(" on the EGL surfaceless platform"), std::string::npos) << line;
-  for (const char* row : {"| wall time | ", "| render + readback (submit + wait) | ", "| - D435i model (depth + RGB) | "}) {
+  for (const char* row :
+       {"| wall time | ", "| render + readback (submit + wait) | ", "| - D435i model (depth + RGB) | "}) {
     const double ms = firstNumberAfter(out, row);
     EXPECT_TRUE(std::isfinite(ms) && ms > 0) << row << " in " << out;
   }
