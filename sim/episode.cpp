@@ -38,7 +38,7 @@ std::string EpisodeSummary::toJson() const {
   j.add("max_principal_strain", max_principal_strain).add("min_volume_ratio", min_volume_ratio);
   j.add("mean_grip_force_N", mean_grip_force_N).add("object_nodes", object_nodes).add("substeps", substeps);
   j.add("physics_rate_hz", physics_rate_hz).add("bullet_version", bullet_version);
-  if (!camera_renderer.empty()) j.add("camera_renderer", camera_renderer);  // absent when no sensor ran
+  if (!camera_renderer.empty()) j.add("camera_renderer", camera_renderer);  // absent when the camera did not run
   // The scripted plan's commanded grip force; a controller (--method) chooses its own, in the trace.
   if (method.empty()) j.add("grasp_force_N", grasp_force_N);
   j.add("max_compressive_strain", max_compressive_strain);

@@ -51,8 +51,9 @@ struct EpisodeSummary {
   double physics_rate_hz = 0;
   std::string bullet_version;
   /// The camera's GL renderer and EGL platform when the sensors ran with the camera on
-  /// (SensorRig::rendererName), else empty. Traces are bit-identical on the same renderer; another driver rasterises edges
-  /// differently, so a closed loop that sees depth images can take another path there.
+  /// (SensorRig::rendererName), else empty. Traces are bit-identical on the same renderer; another
+  /// driver rasterises edges differently, so a closed loop that sees depth images can take another
+  /// path there.
   std::string camera_renderer;
   std::string toJson() const;
 };
