@@ -66,8 +66,7 @@ class CameraCostProbe : public StepListener {
 
 void benchCameraScene(const std::string& scenario_path) {
   const Scenario s = loadScenario(scenario_path);
-  const SensorRigSettings settings =
-      s.sensors ? loadSensorRigSettings(*s.sensors, s.physics.step_us) : defaultSensorRigSettings();
+  const SensorRigSettings settings = sensorRigSettingsFor(s);
   if (!settings.camera_enabled) {
     std::printf("\n## Camera frame cost\n\nThe scenario's camera is disabled (sensors: camera_enabled: false).\n");
     return;

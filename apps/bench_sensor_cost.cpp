@@ -77,8 +77,7 @@ struct PhysicsThreadSpans {
 
 void benchSensorCost(const std::string& scenario_path, int repeats) {
   const Scenario s = loadScenario(scenario_path);
-  const SensorRigSettings settings =
-      s.sensors ? loadSensorRigSettings(*s.sensors, s.physics.step_us) : defaultSensorRigSettings();
+  const SensorRigSettings settings = sensorRigSettingsFor(s);
   // The process's own folder: two benches at once (or two users) must not remove each other's dump.
   const std::filesystem::path dump_dir =
       std::filesystem::temp_directory_path() / ("twin_bench_dump_" + std::to_string(::getpid()));

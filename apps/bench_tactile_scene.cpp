@@ -87,8 +87,7 @@ void printRow(const char* what, const FrameCosts& c) {
 
 void benchTactileScene(const std::string& scenario_path) {
   const Scenario s = loadScenario(scenario_path);
-  const SensorRigSettings settings =
-      s.sensors ? loadSensorRigSettings(*s.sensors, s.physics.step_us) : defaultSensorRigSettings();
+  const SensorRigSettings settings = sensorRigSettingsFor(s);
   TactileCostProbe probe(settings);
   std::ostringstream trace;
   runScriptedEpisode(s, trace, nullptr, &probe);

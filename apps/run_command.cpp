@@ -108,9 +108,11 @@ int run(const RunOptions& o) {
     if (o.seed >= 0) scenario.seed = static_cast<std::uint64_t>(o.seed);
 #ifdef TWIN_HAVE_SENSORS
     // The sensors section is checked here, before anything is simulated or written, in every mode:
-    // a mistake in it is an error even in a run that does not emulate the sensors.
-    const SensorRigSettings sensors = scenario.sensors ? loadSensorRigSettings(*scenario.sensors, scenario.physics.step_us)
-                                                       : defaultSensorRigSettings();
+    // a mistake in it is an error even in a run that does not emulate the sensors. Without one, the
+    // defaults are checked against the physics step only where sensors are emulated.
+    const bool emulates_sensors = !o.dump_dir.empty() || !o.method.empty();
+    const SensorRigSettings sensors =
+        scenario.sensors || emulates_sensors ? sensorRigSettingsFor(scenario) : defaultSensorRigSettings();
 #ifdef TWIN_HAVE_CONTROLLER
     // So is the controller section, which only a closed-loop run uses.
     if (scenario.controller) (void)closedLoopControllerConfig(sensors.timing, scenario.controller);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "core/error.h"
 
@@ -63,7 +65,29 @@ void readLatency(const ConfigNode& n, TimeUs& latency_us) {
 
 void readPhase(const ConfigNode& n, TimeUs& phase_us) { phase_us = n.integer("phase_us", phase_us, 0, 3'600'000'000LL); }
 
+// Why one sensor's default period or phase cannot run on this step, or "" when both can.
+std::string defaultStepMisfit(const std::string& key, TimeUs period_us, TimeUs phase_us, TimeUs step_us) {
+  const char* what = period_us % step_us != 0 ? "period" : phase_us % step_us != 0 ? "phase" : nullptr;
+  if (!what) return "";
+  const TimeUs value = period_us % step_us != 0 ? period_us : phase_us;
+  return "the default " + std::string(what) + " " + std::to_string(value) + " us is not a whole number of physics steps of " +
+         std::to_string(step_us) + " us; set " + key + "." + what + "_us";
+}
+
 }  // namespace
+
+std::string defaultTimingMisfit(const SensorTiming& t, TimeUs step_us) {
+  const std::pair<const char*, std::pair<TimeUs, TimeUs>> sensors[] = {
+      {"ft", {t.ft_period_us, t.ft_phase_us}},
+      {"tactile", {t.tactile_period_us, t.tactile_phase_us}},
+      {"camera", {t.camera_period_us, t.camera_phase_us}},
+      {"controller", {t.controller_period_us, 0}}};
+  for (const auto& [key, period_phase] : sensors) {
+    const std::string misfit = defaultStepMisfit(std::string("sensors.timing.") + key, period_phase.first, period_phase.second, step_us);
+    if (!misfit.empty()) return misfit;
+  }
+  return "";
+}
 
 SensorTiming loadSensorTiming(const ConfigNode& node, TimeUs step_us) {
   if (step_us <= 0) throw InputError(node.file(), node.path(), "physics step must be positive, found " + std::to_string(step_us) + " us");
@@ -82,9 +106,8 @@ SensorTiming loadSensorTiming(const ConfigNode& node, TimeUs step_us) {
   for (const Sensor& s : sensors) {
     const auto sub = node.optionalMap(s.key);
     if (!sub) {
-      if (*s.period % step_us != 0)
-        node.fail(s.key, "default period " + std::to_string(*s.period) + " us is not a whole number of physics steps of " +
-                             std::to_string(step_us) + " us; set " + s.key + ".period_us");
+      const std::string misfit = defaultStepMisfit(s.key, *s.period, s.phase ? *s.phase : 0, step_us);
+      if (!misfit.empty()) node.fail(s.key, misfit);
       continue;
     }
     if (s.phase) sub->allowOnly({"rate_Hz", "period_us", "latency_ms", "phase_us"});

@@ -8,6 +8,8 @@
 // A period (given or 1/rate) must be a positive whole number of microseconds and a whole number of
 // physics steps (step_us): a sensor sampled between ticks cannot exist in a fixed-step twin.
 // Latencies must be whole microseconds and >= 0.
+#include <string>
+
 #include "core/config.h"
 #include "sensors/sensor_timing.h"
 
@@ -17,5 +19,12 @@ namespace twin {
 /// Throws InputError naming file, field and line on unknown keys, non-positive or
 /// unrepresentable rates, and negative latencies.
 SensorTiming loadSensorTiming(const ConfigNode& node, TimeUs step_us);
+
+/// Why `t` (the defaults, when a scenario gives no `sensors.timing`) cannot run on a physics step of
+/// `step_us`: the first period or phase that is not a whole number of steps, with the key that would
+/// set it ("sensors.timing.ft.period_us"); "" when every one fits. A sensor whose period is not a
+/// whole number of steps would be sampled at the steps' common multiples instead (500 us F/T on a
+/// 1 ms step: 1 kHz), so this is an error, never a silent rate change.
+std::string defaultTimingMisfit(const SensorTiming& t, TimeUs step_us);
 
 }  // namespace twin

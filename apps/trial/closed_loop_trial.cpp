@@ -116,8 +116,7 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
   GripperDriver gripper(robot);
   GroundTruthObserver observer(scene.object(), scene.pad(0), scene.pad(1), scene.table());
 
-  const SensorRigSettings sensors = scenario.sensors ? loadSensorRigSettings(*scenario.sensors, world.settings().step_us)
-                                                     : defaultSensorRigSettings();
+  const SensorRigSettings sensors = sensorRigSettingsFor(scenario);
   InboxSink sink(options.dump);
   SensorRig rig(sensors, scenario.seed, sink);
   rig.start(scene);

@@ -1,5 +1,6 @@
 #include "sensors/rig/sensor_rig_config.h"
 
+#include "core/error.h"
 #include "sensors/camera_config.h"
 #include "sensors/sensor_timing_config.h"
 #include "sensors/tactile_config.h"
@@ -9,6 +10,17 @@ namespace twin {
 SensorRigSettings defaultSensorRigSettings() {
   SensorRigSettings s;
   s.camera.X_WC = defaultCameraPose();
+  return s;
+}
+
+SensorRigSettings sensorRigSettingsFor(const Scenario& scenario) {
+  const TimeUs step_us = scenario.physics.step_us;
+  if (scenario.sensors) return loadSensorRigSettings(*scenario.sensors, step_us);
+  SensorRigSettings s = defaultSensorRigSettings();
+  if (const std::string misfit = defaultTimingMisfit(s.timing, step_us); !misfit.empty())
+    throw InputError(scenario.source_file, "physics.rate_hz",
+                     "does not fit the emulated sensors' default timing: " + misfit +
+                         " (or choose a physics.rate_hz whose step divides 500 us: 2000, 4000, 10000 or 20000)");
   return s;
 }
 
@@ -47,6 +59,7 @@ SensorRigSettings loadSensorRigSettings(const ConfigNode& n, TimeUs step_us) {
   SensorRigSettings s = defaultSensorRigSettings();
   s.camera_enabled = n.boolean("camera_enabled", true);
   if (auto t = n.optionalMap("timing")) s.timing = loadSensorTiming(*t, step_us);
+  else if (const std::string misfit = defaultTimingMisfit(s.timing, step_us); !misfit.empty()) n.fail("timing", misfit);
   if (auto c = n.optionalMap("camera")) {
     s.camera = sensors::loadCameraSettings(*c);
     if (!c->has("position_m")) s.camera.X_WC = defaultCameraPose();

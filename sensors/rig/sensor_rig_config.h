@@ -10,6 +10,7 @@
 //       - {kind: point, position_m: [-0.4, 0.2, 0.5], intensity: 0.05, colour: [1.0, 0.8, 0.6]}
 #include "core/config.h"
 #include "sensors/rig/sensor_rig.h"
+#include "sim/scenario.h"
 
 namespace twin {
 
@@ -18,5 +19,9 @@ namespace twin {
 SensorRigSettings loadSensorRigSettings(const ConfigNode& sensors, TimeUs step_us);
 /// All defaults (no `sensors:` section).
 SensorRigSettings defaultSensorRigSettings();
+/// The settings a run of `scenario` emulates its sensors with: its `sensors:` section read by
+/// loadSensorRigSettings, or the defaults. Either way the timing must fit the scenario's physics
+/// step: InputError (naming the file and sensors.timing or physics.rate_hz) when it does not.
+SensorRigSettings sensorRigSettingsFor(const Scenario& scenario);
 
 }  // namespace twin

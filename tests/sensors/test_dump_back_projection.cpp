@@ -57,8 +57,7 @@ TEST(DumpBackProjection, DepthThroughCameraCsvLandsOnTheTableTop) {
   const fs::path dir = fs::temp_directory_path() / ("twin_dump_back_projection_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const Scenario scenario = loadScenario(std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml");
-  const SensorRigSettings settings = scenario.sensors ? loadSensorRigSettings(*scenario.sensors, scenario.physics.step_us)
-                                                      : defaultSensorRigSettings();
+  const SensorRigSettings settings = sensorRigSettingsFor(scenario);
   GraspScene scene(scenario);
   const Vector6d q = ScriptedGrasp(scene.kinematics(), scenario.grasp, scene.objectStartPose()).homeConfiguration();
   {

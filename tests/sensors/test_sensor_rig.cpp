@@ -287,6 +287,32 @@ TEST(SensorRig, ScenarioSensorSectionIsValidatedWithFieldNames) {
   EXPECT_GT(s.ft.force_noise_sigma_N.x(), 1.0);  // the FT 300's 1.2 N, aged
 }
 
+// The default periods fit only some physics steps (the F/T's 500 us needs a step that divides it):
+// a scenario whose step does not fit them is an error naming where to fix it, with or without a
+// sensors section, never a sensor silently sampled at another rate (500 us on a 1 ms step: 1 kHz).
+TEST(SensorRig, DefaultTimingThatMissesThePhysicsStepIsAnError) {
+  const auto error = [](const std::string& yaml) -> std::string {
+    try {
+      sensorRigSettingsFor(parseScenario(ConfigNode::loadString(yaml, "s.yaml")));
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  std::string m = error("physics: {rate_hz: 1000}\n");
+  EXPECT_NE(m.find("s.yaml: field 'physics.rate_hz'"), std::string::npos) << m;
+  EXPECT_NE(m.find("sensors.timing.ft.period_us"), std::string::npos) << m;
+  m = error("physics: {rate_hz: 1000}\nsensors: {camera_enabled: false}\n");
+  EXPECT_NE(m.find("s.yaml: field 'sensors.timing'"), std::string::npos) << m;
+  EXPECT_NE(m.find("500 us"), std::string::npos) << m;
+  m = error("physics: {rate_hz: 500}\nsensors:\n  timing: {ft: {period_us: 2000}}\n");
+  EXPECT_NE(m.find("sensors.timing.tactile"), std::string::npos) << m;  // 33 ms is not whole 2 ms steps
+  EXPECT_EQ(error("physics: {rate_hz: 1000}\nsensors:\n  timing: {ft: {period_us: 1000}}\n"), "");
+  EXPECT_EQ(error("physics: {rate_hz: 4000}\n"), "");
+  const SensorRigSettings fits = sensorRigSettingsFor(parseScenario(ConfigNode::loadString("physics: {rate_hz: 4000}\n", "s.yaml")));
+  EXPECT_EQ(fits.timing.ft_period_us, 500);
+}
+
 // Every scenario shipped in assets/scenarios loads, its sensors section included (so an example
 // cannot drift from the schema), the degraded-sensors example really degrades what it says, and the
 // half-resolution example halves the pads' pixels over the same field.
@@ -296,7 +322,7 @@ TEST(SensorRig, EveryShippedScenarioLoadsWithItsSensorSection) {
     if (e.path().extension() != ".yaml") continue;
     SCOPED_TRACE(e.path().string());
     const Scenario s = loadScenario(e.path().string());
-    const SensorRigSettings rig = s.sensors ? loadSensorRigSettings(*s.sensors, s.physics.step_us) : defaultSensorRigSettings();
+    const SensorRigSettings rig = sensorRigSettingsFor(s);
     ++loaded;
     if (e.path().filename() == "half_resolution_tactile.yaml") {  // half the pixels, the same field
       const TactileGrid full = defaultSensorRigSettings().gelsight.grid, half = rig.gelsight.grid;
