@@ -27,8 +27,9 @@ FtSensorParams agedFtParams(const FtSensorParams& p, double age_years, const FtA
   a.torque_noise_sigma_Nm *= noise;
   a.force_drift_rate_N_per_s *= drift;
   a.torque_drift_rate_Nm_per_s *= drift;
-  a.force_drift_rw_N_per_sqrt_s *= drift;
-  a.torque_drift_rw_Nm_per_sqrt_s *= drift;
+  a.force_drift_rw_N_per_sqrt_s = a.force_drift_rw_N_per_sqrt_s * drift + r.force_drift_rw_growth_N_per_sqrt_s_per_year * age_years;
+  a.torque_drift_rw_Nm_per_sqrt_s =
+      a.torque_drift_rw_Nm_per_sqrt_s * drift + r.torque_drift_rw_growth_Nm_per_sqrt_s_per_year * age_years;
   a.force_gain *= gain;
   a.torque_gain *= gain;
   a.force_bias_N += r.force_bias_growth_N_per_year * age_years;

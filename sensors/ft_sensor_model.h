@@ -49,12 +49,19 @@ FtSensorParams ftParamsRobotiqFt300();
 /// How a sensor degrades per year of service. All growths are linear in age:
 ///   sigma      *= 1 + noise_growth_per_year * age
 ///   drift (rate and random-walk density) *= 1 + drift_growth_per_year * age
+///   random-walk density += drift_rw_growth_per_year * age   (so that a sensor that did not drift
+///                  when new, as the default Mini45-class one, drifts once aged: the scaling alone
+///                  would leave its zero drift zero)
 ///   gain       *= 1 - gain_loss_per_year * age   (strain-gauge adhesive creep lowers sensitivity)
 ///   bias       += bias_growth_per_year * age     (per-axis, sign kept from the vectors)
 struct FtAgingRates {
   double noise_growth_per_year = 0.10;
   double drift_growth_per_year = 0.50;
   double gain_loss_per_year = 0.005;
+  /// Assumed, not from a datasheet: 0.002 N/sqrt(s) after a year is a 1-sigma wander of 0.006 N
+  /// over a 10 s grasp, a tenth of the default white noise; 3 years, 0.019 N.
+  Eigen::Vector3d force_drift_rw_growth_N_per_sqrt_s_per_year = Eigen::Vector3d::Constant(0.002);
+  Eigen::Vector3d torque_drift_rw_growth_Nm_per_sqrt_s_per_year = Eigen::Vector3d::Constant(0.00004);
   Eigen::Vector3d force_bias_growth_N_per_year = Eigen::Vector3d::Constant(0.05);
   Eigen::Vector3d torque_bias_growth_Nm_per_year = Eigen::Vector3d::Constant(0.001);
 };

@@ -128,12 +128,33 @@ TEST(FtSensor, AgeingRaisesNoiseAndDriftAndLowersGain) {
   FtAgingRates r;
   const FtSensorParams a = agedFtParams(p, 4.0, r);
   EXPECT_NEAR(a.force_noise_sigma_N.x(), 0.06 * 1.4, 1e-12);
-  EXPECT_NEAR(a.force_drift_rw_N_per_sqrt_s.x(), 0.01 * 3.0, 1e-12);
+  EXPECT_NEAR(a.force_drift_rw_N_per_sqrt_s.x(), 0.01 * 3.0 + 0.002 * 4.0, 1e-12);
+  EXPECT_NEAR(a.torque_drift_rw_Nm_per_sqrt_s.y(), 0.00004 * 4.0, 1e-15);
   EXPECT_NEAR(a.force_gain.z(), 0.98, 1e-12);
   EXPECT_NEAR(a.force_bias_N.y(), 0.2, 1e-12);
   const FtSensorParams same = agedFtParams(p, 0.0, r);
   EXPECT_EQ(same.force_noise_sigma_N, p.force_noise_sigma_N);
   EXPECT_THROW(agedFtParams(p, -1.0, r), InvariantError);
+}
+
+// The default sensor does not drift when new; aged three years its offset wanders as a random walk
+// of the documented density (Var = sigma_rw^2 t), measured over seeds at 10 s after tare.
+TEST(FtSensor, AgedDefaultSensorDriftsWithinATrial) {
+  const auto offsetVariance = [](const FtSensorParams& p) {
+    double v = 0;
+    const int trials = 400;
+    for (int s = 0; s < trials; ++s) {
+      FtSensorModel ft(p, Rng(100 + s).substream("ft"));
+      for (int k = 0; k <= 1000; ++k) ft.sample(k * 10'000, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+      const double wander = ft.currentForceOffsetN().x() - p.force_bias_N.x();
+      v += wander * wander;
+    }
+    return v / trials;
+  };
+  EXPECT_EQ(offsetVariance(FtSensorParams{}), 0.0);
+  const FtSensorParams aged = agedFtParams(FtSensorParams{}, 3.0);
+  const double expected = 0.006 * 0.006 * 10.0;  // (0.002 N/sqrt(s)/yr * 3 yr)^2 * 10 s
+  EXPECT_NEAR(offsetVariance(aged) / expected, 1.0, 0.25);
 }
 
 TEST(FtSensor, LowPassAttenuatesAboveCutoff) {

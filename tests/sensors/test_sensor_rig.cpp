@@ -334,6 +334,7 @@ TEST(SensorRig, EveryShippedScenarioLoadsWithItsSensorSection) {
     if (e.path().filename() != "degraded_sensors.yaml") continue;
     const SensorRigSettings d = defaultSensorRigSettings();
     EXPECT_GT(rig.ft.force_noise_sigma_N.x(), d.ft.force_noise_sigma_N.x());  // aged
+    EXPECT_GT(rig.ft.force_drift_rw_N_per_sqrt_s.x(), 0.0);                   // drifts, unlike when new
     EXPECT_LT(rig.gelsight.degradation.led_intensity[0], 1.0);
     EXPECT_GT(rig.gelsight.degradation.dead_pixel_fraction, 0.0);
     EXPECT_LT(rig.camera.rgb.light_scale, 1.0);
