@@ -1,5 +1,6 @@
 #include "sensors/rig/scene_wrench.h"
 
+#include <algorithm>
 
 #include "sim/grasp_scene.h"
 
@@ -15,13 +16,24 @@ SceneWrench::SceneWrench(const GraspScene& scene) {
       if (l.name == name && l.mass_kg > 0) parts_.push_back({l.name, l.mass_kg, l.com_L(), {}, 0});
 }
 
+FlangeWrench flangeWrenchOf(const Eigen::Isometry3d& X_WS, const std::vector<PointForceW>& forces) {
+  Eigen::Vector3d f_W = Eigen::Vector3d::Zero(), tau_W = Eigen::Vector3d::Zero();
+  for (const PointForceW& p : forces) {
+    f_W += p.force_W;
+    tau_W += (p.point_W - X_WS.translation()).cross(p.force_W);
+  }
+  FlangeWrench w;
+  w.force_S_N = X_WS.linear().transpose() * f_W;
+  w.torque_S_Nm = X_WS.linear().transpose() * tau_W;
+  return w;
+}
+
 FlangeWrench SceneWrench::measure(const GraspScene& scene, TimeUs now_us) {
   const RobotMultibody& robot = scene.robot();
-  const Eigen::Isometry3d X_WS = robot.linkPose("flange");
   const Eigen::Vector3d g_W = scene.world().settings().gravity_W;
   if (last_us_ >= 0) dt_s_ = toSeconds(now_us - last_us_);
   last_us_ = now_us;
-  Eigen::Vector3d f_W = Eigen::Vector3d::Zero(), tau_W = Eigen::Vector3d::Zero();
+  forces_.clear();
   for (auto& part : parts_) {
     const Eigen::Vector3d p = robot.linkPose(part.link) * part.com_L;
     Eigen::Vector3d a = Eigen::Vector3d::Zero();
@@ -30,21 +42,12 @@ FlangeWrench SceneWrench::measure(const GraspScene& scene, TimeUs now_us) {
     part.p_prev[0] = p;
     part.history = std::min(part.history + 1, 2);
     // The flange supports the part against gravity and accelerates it: it feels m (g - a).
-    const Eigen::Vector3d f = part.mass_kg * (g_W - a);
-    f_W += f;
-    tau_W += (p - X_WS.translation()).cross(f);
+    forces_.push_back({p, part.mass_kg * (g_W - a)});
   }
   // The object pushes on the pads with the opposite of the force the pads exert on its nodes.
-  for (const auto& c : scene.world().nodeContacts()) {
-    if (c.collider != scene.pad(0) && c.collider != scene.pad(1)) continue;
-    const Eigen::Vector3d f = -c.force_W;
-    f_W += f;
-    tau_W += (scene.object().nodePosition(c.node) - X_WS.translation()).cross(f);
-  }
-  FlangeWrench w;
-  w.force_S_N = X_WS.linear().transpose() * f_W;
-  w.torque_S_Nm = X_WS.linear().transpose() * tau_W;
-  return w;
+  for (const auto& c : scene.world().nodeContacts())
+    if (c.collider == scene.pad(0) || c.collider == scene.pad(1)) forces_.push_back({scene.object().nodePosition(c.node), -c.force_W});
+  return flangeWrenchOf(robot.linkPose("flange"), forces_);
 }
 
 }  // namespace twin

@@ -3,6 +3,7 @@
 // ideal F/T sensor between wrist_3 and the gripper would read before its own noise, bias and drift.
 // Sensor frame S = the flange frame (docs/robot.md): z out of the flange toward the tool.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,17 @@ struct FlangeWrench {
   Eigen::Vector3d force_S_N = Eigen::Vector3d::Zero();
   Eigen::Vector3d torque_S_Nm = Eigen::Vector3d::Zero();  ///< about the flange origin
 };
+
+/// A force on the gripper, and where it acts, both in the world frame W.
+struct PointForceW {
+  Eigen::Vector3d point_W;
+  Eigen::Vector3d force_W;
+};
+
+/// The wrench that `forces` exert on the flange at pose X_WS, in the sensor frame S: their sum, and
+/// the sum of (point - flange origin) x force about the flange origin, both rotated into S. This is
+/// the statics every reading of the wrist sensor goes through (tests/sensors/test_scene_wrench.cpp).
+FlangeWrench flangeWrenchOf(const Eigen::Isometry3d& X_WS, const std::vector<PointForceW>& forces);
 
 /// Newton-Euler on the rigid gripper below the flange (gripper body, fingers, pads): the flange
 /// carries their weight, their inertial force (accelerations by finite differences of the centres
@@ -34,6 +46,7 @@ class SceneWrench {
     int history = 0;
   };
   std::vector<Part> parts_;
+  std::vector<PointForceW> forces_;  // this call's, kept to reuse its storage
   TimeUs last_us_ = -1;
   double dt_s_ = 0;
 };
