@@ -20,6 +20,7 @@
 #include "sim/episode.h"
 
 #ifdef TWIN_HAVE_SENSORS
+#include "sensors/png_writer.h"
 #include "sensors/rig/episode_dump.h"
 #include "sensors/rig/sensor_rig.h"
 #include "sensors/rig/sensor_rig_config.h"
@@ -209,6 +210,12 @@ int run(const RunOptions& o) {
     return fail(e.path1().string() + ": " + e.code().message() +
                     " (cannot create or write the output folder; choose another --out or --dump)",
                 2);
+#ifdef TWIN_HAVE_SENSORS
+  } catch (const sensors::ImageWriteError& e) {
+    // A dump file that cannot be written (a full disk, a folder in its place) is an output error,
+    // exit 2 like the trace's; the frames written before it stay.
+    return fail(std::string(e.what()) + " (the dump's earlier files are kept)", 2);
+#endif
   } catch (const std::exception& e) {
     return fail(e.what(), 4);  // the environment (e.g. no EGL for the camera) or an internal error
   }

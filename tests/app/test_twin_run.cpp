@@ -107,6 +107,23 @@ TEST(TwinRun, EnvironmentErrorHasItsOwnExitCode) {
   fs::remove_all(dir);
 }
 
+// A dump image that cannot be written (here the first camera frame's name is taken by a folder, as
+// a full disk or a read-only file would stop it) is an output error, exit 2 as the README says, not
+// an environment error (it was 4); the message names the file, and the earlier summary stays.
+TEST(TwinRun, DumpImageThatCannotBeWrittenIsExitTwoNamingTheFile) {
+  const fs::path dir = freshDir("twin_dump_unwritable");
+  const fs::path scenario = writeShortScenario(dir), out_dir = dir / "o", blocked = dir / "d" / "camera" / "rgb_0000_t000.0330s.png";
+  seedEarlierOutputs(out_dir);
+  fs::create_directories(blocked);
+  std::string out;
+  EXPECT_EQ(runTwin("run " + scenario.string() + " --out " + out_dir.string() + " --dump " + (dir / "d").string(), &out), 2)
+      << out;
+  EXPECT_NE(out.find(blocked.string()), std::string::npos) << out;
+  EXPECT_NE(out.find("the dump's earlier files are kept"), std::string::npos) << out;
+  EXPECT_EQ(slurp(out_dir / "summary.json"), kEarlierSummary);
+  fs::remove_all(dir);
+}
+
 // A disk that fills up during the run: the trace's writes fail (here into /dev/full, which the
 // trace's temporary is made to point at), and the run must say so instead of renaming a cut-short
 // trace into place and reporting the trial (it did: exit 0, a truncated trace.csv and an empty

@@ -3,6 +3,7 @@
 // what is still queued.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <stdexcept>
@@ -15,19 +16,22 @@ using namespace twin;
 
 TEST(OrderedWorker, RunsJobsInOrderAndWaitMeansDone) {
   OrderedWorker w;
-  std::vector<int> order;  // written only by the worker, read after wait()
+  // Job k records the place it ran in. The counter is the worker's alone; the main thread reads
+  // only the places of jobs it has waited for (written before their wait returned), while later
+  // jobs may still be writing theirs: no element is shared without the wait between.
+  int ran = 0;
+  std::array<int, 50> place;
+  place.fill(-1);
   std::vector<OrderedWorker::Ticket> tickets;
   for (int k = 0; k < 50; ++k)
-    tickets.push_back(w.submit([&order, k] {
+    tickets.push_back(w.submit([&ran, &place, k] {
       if (k % 10 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-      order.push_back(k);
+      place[k] = ran++;
     }));
   w.wait(tickets[24]);
-  ASSERT_GE(order.size(), 25u);
-  for (int k = 0; k < 25; ++k) EXPECT_EQ(order[k], k);
+  for (int k = 0; k < 25; ++k) EXPECT_EQ(place[k], k);
   w.wait(tickets.back());
-  ASSERT_EQ(order.size(), 50u);
-  for (int k = 0; k < 50; ++k) EXPECT_EQ(order[k], k);
+  for (int k = 0; k < 50; ++k) EXPECT_EQ(place[k], k);
 }
 
 TEST(OrderedWorker, AJobsErrorReachesTheWaiterAndTheWorkerGoesOn) {
