@@ -100,7 +100,7 @@ void benchSensorCost(const std::string& scenario_path, int repeats) {
     {
       std::ostringstream t;
       std::filesystem::remove_all(dump_dir);
-      EpisodeDump dump(dump_dir.string(), s.durationSeconds());
+      EpisodeDump dump(dump_dir.string());
       SensorRig rig(settings, s.seed, dump);
       // The run's wall time includes waiting for the last images to be written.
       const auto t0 = std::chrono::steady_clock::now();

@@ -145,7 +145,7 @@ int run(const RunOptions& o) {
     if (!o.method.empty()) {
 #ifdef TWIN_HAVE_CONTROLLER
       std::unique_ptr<EpisodeDump> dump;
-      if (!o.dump_dir.empty()) dump = std::make_unique<EpisodeDump>(o.dump_dir, o.max_duration_s);
+      if (!o.dump_dir.empty()) dump = std::make_unique<EpisodeDump>(o.dump_dir);
       ClosedLoopOptions options;
       options.method = o.method;
       options.max_duration_s = o.max_duration_s;
@@ -159,7 +159,7 @@ int run(const RunOptions& o) {
       s = runScriptedEpisode(scenario, trace, &std::cerr);
     } else {
 #ifdef TWIN_HAVE_SENSORS
-      EpisodeDump dump(o.dump_dir, scenario.durationSeconds());
+      EpisodeDump dump(o.dump_dir);
       SensorRig rig(sensors, scenario.seed, dump);
       std::cerr << "twin run: sensors on, camera rendered by " << rig.rendererName() << std::endl;
       s = runScriptedEpisode(scenario, trace, &std::cerr, &rig);

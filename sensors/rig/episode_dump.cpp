@@ -31,7 +31,7 @@ std::ofstream openCsv(const std::string& path, const char* header) {
 
 }  // namespace
 
-EpisodeDump::EpisodeDump(const std::string& dir, double expected_duration_s) : dir_(dir), duration_s_(expected_duration_s) {
+EpisodeDump::EpisodeDump(const std::string& dir) : dir_(dir) {
   for (const char* sub : {"camera", "tactile"}) std::filesystem::create_directories(std::filesystem::path(dir) / sub);
   ft_csv_ = openCsv(dir + "/ft.csv", "capture_s,delivered_s,fx_N,fy_N,fz_N,tx_Nm,ty_Nm,tz_Nm,saturated\n");
   tactile_csv_ = openCsv(dir + "/tactile.csv",
@@ -92,12 +92,7 @@ void EpisodeDump::onCameraFrame(const CameraFrameMsg& m, TimeUs delivered_us) {
                 index, toSeconds(m.capture_us), toSeconds(delivered_us), rgb_file.c_str(), depth_file.c_str(), w, h,
                 k.fx, k.fy, k.cx, k.cy, p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z());
   camera_csv_ << line;
-  // Keep the frames nearest to evenly spaced times for the contact sheet, and one depth view.
-  const double t = toSeconds(m.capture_us);
-  const double next = duration_s_ * static_cast<double>(sheet_rgb_.size()) / (kSheetFrames - 1);
-  if (static_cast<int>(sheet_rgb_.size()) < kSheetFrames && t >= next) sheet_rgb_.push_back({w, h, m.rgb});
-  if (sheet_depth_.rgb.empty() && t >= duration_s_ / 2)
-    sheet_depth_ = sensors::depthToRgb(w, h, m.depth_mm, sensors::depthPreviewRange(m.depth_mm));
+  sheet_frames_.offer({m.capture_us, {w, h, m.rgb}, m.depth_mm});
 }
 
 std::string EpisodeDump::finish() {
@@ -110,10 +105,17 @@ std::string EpisodeDump::finish() {
       throw InputError(dir_ + "/" + name, "",
                        std::string("cannot write the dump file (") + std::strerror(errno) + "; is the disk full?)");
   }
-  std::vector<sensors::RgbImage> tiles = sheet_rgb_;
-  if (!sheet_depth_.rgb.empty()) {
-    tiles.push_back(sheet_depth_);
-    sensors::writePngRgb8(dir_ + "/depth_preview.png", sheet_depth_.width_px, sheet_depth_.height_px, sheet_depth_.rgb);
+  // Six RGB frames evenly spaced from the first to the last, and the depth frame at half the
+  // episode (as far as it was filmed) as a viewable image.
+  std::vector<sensors::RgbImage> tiles;
+  if (!sheet_frames_.empty()) {
+    for (const SheetFrame* f : sheet_frames_.evenlySpaced(kSheetFrames)) tiles.push_back(f->rgb);
+    const double middle_us = 0.5 * static_cast<double>(sheet_frames_.firstUs() + sheet_frames_.newestUs());
+    const SheetFrame& d = *sheet_frames_.nearest(middle_us);
+    const sensors::RgbImage preview =
+        sensors::depthToRgb(d.rgb.width_px, d.rgb.height_px, d.depth_mm, sensors::depthPreviewRange(d.depth_mm));
+    tiles.push_back(preview);
+    sensors::writePngRgb8(dir_ + "/depth_preview.png", preview.width_px, preview.height_px, preview.rgb);
   }
   for (const auto& t : strongest_tactile_)
     if (!t.rgb.empty()) tiles.push_back(t);

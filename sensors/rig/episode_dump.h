@@ -5,20 +5,23 @@
 // calibration per frame (camera.csv: intrinsics and pose, what back-projecting a depth image
 // needs); and at the end one contact sheet (PNG) of the episode. The PNGs are compressed on a worker thread
 // (sensors/background_png_writer.h), so the dump costs the simulation thread little more than a copy.
+#include <cstdint>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include "sensors/background_png_writer.h"
 #include "sensors/png_writer.h"
+#include "sensors/rig/evenly_spaced_frames.h"
 #include "sensors/rig/sensor_rig.h"
 
 namespace twin {
 
 class EpisodeDump : public MessageSink {
  public:
-  /// `expected_duration_s` spaces the contact sheet's frames over the episode.
-  EpisodeDump(const std::string& dir, double expected_duration_s);
+  /// Makes `dir` with its camera/ and tactile/ folders and the CSVs' headers. The contact sheet's
+  /// frames are spaced over the episode as it turns out, whatever its length (evenly_spaced_frames.h).
+  explicit EpisodeDump(const std::string& dir);
   void onWrench(const WrenchMsg& msg, TimeUs delivered_us) override;
   void onTactile(const TactileMsg& msg, TimeUs delivered_us) override;
   void onCameraFrame(const CameraFrameMsg& msg, TimeUs delivered_us) override;
@@ -30,14 +33,20 @@ class EpisodeDump : public MessageSink {
   int tactileFrames() const { return tactile_frames_[0] + tactile_frames_[1]; }
 
  private:
+  /// A camera frame kept for the contact sheet and the depth preview.
+  struct SheetFrame {
+    TimeUs capture_us;
+    sensors::RgbImage rgb;
+    std::vector<std::uint16_t> depth_mm;  ///< same size as rgb
+  };
   std::string dir_;
-  double duration_s_;
   sensors::BackgroundPngWriter png_;
   std::ofstream ft_csv_, tactile_csv_, camera_csv_;
   int camera_frames_ = 0;
   int tactile_frames_[2] = {0, 0};
-  std::vector<sensors::RgbImage> sheet_rgb_;
-  sensors::RgbImage sheet_depth_;
+  // 24 kept (at most 25 frames, 38 MB at 640 x 480): the depth preview lands within a 24th of the
+  // episode of its middle (the default run: frame 112 of 226, 3.73 s of 7.46).
+  EvenlySpacedFrames<SheetFrame> sheet_frames_{24};
   sensors::RgbImage strongest_tactile_[2];
   double strongest_force_N_[2] = {-1, -1};
 };

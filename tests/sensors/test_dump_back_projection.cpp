@@ -61,7 +61,7 @@ TEST(DumpBackProjection, DepthThroughCameraCsvLandsOnTheTableTop) {
   GraspScene scene(scenario);
   const Vector6d q = ScriptedGrasp(scene.kinematics(), scenario.grasp, scene.objectStartPose()).homeConfiguration();
   {
-    EpisodeDump dump(dir.string(), 0.1);
+    EpisodeDump dump(dir.string());
     SensorRig rig(settings, scenario.seed, dump);
     rig.start(scene);
     while (scene.world().time() < 60'000) {  // the frame captured at t = 0 is delivered at 18 ms

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sensors/rig/episode_dump.h"
+#include "tests/sensors/png_test_reader.h"
 
 using namespace twin;
 namespace fs = std::filesystem;
@@ -49,7 +50,7 @@ TEST(EpisodeDump, TactileRowsLeaveTheCentroidEmptyWithoutContact) {
   const fs::path dir = fs::path(::testing::TempDir()) / "twin_episode_dump";
   fs::remove_all(dir);
   {
-    EpisodeDump dump(dir.string(), 1.0);
+    EpisodeDump dump(dir.string());
     dump.onTactile(padFrame(0, 17000, false), 29000);
     dump.onTactile(padFrame(1, 50000, true), 62000);
     dump.finish();
@@ -81,7 +82,7 @@ TEST(EpisodeDump, CameraRowsCarryEachFramesCalibration) {
   // quaternion may come out with either sign.
   m.X_WC = Eigen::Translation3d(0.1, -0.2, 0.6) * Eigen::AngleAxisd(3.0, Eigen::Vector3d(-1, -2, -3).normalized());
   {
-    EpisodeDump dump(dir.string(), 1.0);
+    EpisodeDump dump(dir.string());
     dump.onCameraFrame(m, 51000);
     dump.finish();
   }
@@ -124,18 +125,49 @@ TEST(EpisodeDump, ContactSheetOnlyWhenThereIsAFrame) {
   const fs::path dir = fs::path(::testing::TempDir()) / "twin_episode_dump_sheet";
   fs::remove_all(dir);
   {
-    EpisodeDump empty(dir.string(), 1.0);
+    EpisodeDump empty(dir.string());
     EXPECT_EQ(empty.finish(), "");
   }
   EXPECT_FALSE(fs::exists(dir / "contact_sheet.png"));
   EXPECT_TRUE(fs::exists(dir / "ft.csv"));  // the streams' headers are still written
   {
-    EpisodeDump one(dir.string(), 1.0);
+    EpisodeDump one(dir.string());
     one.onTactile(padFrame(0, 17000, true), 29000);
     EXPECT_EQ(one.finish(), (dir / "contact_sheet.png").string());
   }
   EXPECT_TRUE(fs::exists(dir / "contact_sheet.png"));
   fs::remove_all(dir);
+}
+
+// The contact sheet holds six RGB frames, the depth preview and both pads' strongest presses: nine
+// tiles, three rows of four (240 px tiles, 4 px gaps: 3 * 240 + 4 * 4 = 736 px high), whatever the
+// episode's length. The sheet used to space its frames by the expected duration: the last slot,
+// due at the episode's end, was never filled (two rows), and a closed-loop trial that ended early
+// left most of them empty.
+TEST(EpisodeDump, ContactSheetHasSixCameraFramesWhateverTheEpisodesLength) {
+  for (int frames : {7, 40, 225}) {
+    SCOPED_TRACE(std::to_string(frames) + " camera frames");
+    const fs::path dir = fs::path(::testing::TempDir()) / "twin_episode_dump_six";
+    fs::remove_all(dir);
+    {
+      EpisodeDump dump(dir.string());
+      dump.onTactile(padFrame(0, 17000, true), 29000);
+      dump.onTactile(padFrame(1, 17000, true), 29000);
+      for (int i = 0; i < frames; ++i) {
+        CameraFrameMsg m;
+        m.capture_us = 33000 * (i + 1);
+        m.intrinsics = {8, 6, 8, 8, 3.5, 2.5};
+        m.rgb.assign(8 * 6 * 3, static_cast<std::uint8_t>(i));
+        m.depth_mm.assign(8 * 6, static_cast<std::uint16_t>(400 + i));
+        dump.onCameraFrame(m, m.capture_us + 18000);
+      }
+      dump.finish();
+    }
+    const twin_png_test::Decoded sheet = twin_png_test::readPng((dir / "contact_sheet.png").string());
+    EXPECT_EQ(sheet.height, 736u);
+    EXPECT_TRUE(fs::exists(dir / "depth_preview.png"));
+    fs::remove_all(dir);
+  }
 }
 
 // A disk that fills up under the dump's CSV streams (here ft.csv points at /dev/full): finish()
@@ -147,7 +179,7 @@ TEST(EpisodeDump, AStreamThatCannotBeWrittenIsAnError) {
   fs::create_directories(dir);
   fs::create_symlink("/dev/full", dir / "ft.csv");
   {
-    EpisodeDump dump(dir.string(), 1.0);
+    EpisodeDump dump(dir.string());
     dump.onWrench(WrenchMsg{}, 4000);
     try {
       dump.finish();
