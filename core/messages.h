@@ -37,7 +37,8 @@ struct TactileMsg {
   int width_px = 0, height_px = 0;
   double mm_per_px = 0;
   std::vector<std::uint8_t> rgb;          ///< width*height*3, row-major, top row first
-  // Derived from the image (not from the simulator's contact state):
+  // Derived from the image (not from the simulator's contact state). When !in_contact (no mask, or
+  // one below the pipeline's minimum area) area, centroid, force, indentation, shear and slip are 0.
   bool in_contact = false;
   double contact_area_mm2 = 0;
   /// In the pad frame G (x along width); (0, 0), the field's centre, when !in_contact: check that first.

@@ -269,10 +269,12 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
     holes_.resize(kept);
     for (int k : just_filled_) filled_[k] = 1;
   }
+  // A mask below the minimum area (noise blocks the opening kept) is no contact: every contact
+  // signal is then 0, as the message promises, not a centroid or shear of noise.
   const double area = count * block_area_mm2;
-  msg.contact_area_mm2 = area;
   msg.in_contact = count > 0 && area >= params_.min_contact_area_mm2;
-  msg.contact_centroid_mm = count > 0 ? Eigen::Vector2d(sx / count, sy / count) : Eigen::Vector2d::Zero();
+  msg.contact_area_mm2 = msg.in_contact ? area : 0.0;
+  msg.contact_centroid_mm = msg.in_contact ? Eigen::Vector2d(sx / count, sy / count) : Eigen::Vector2d::Zero();
 
   // Integral and a noise-robust maximum (3 x 3 block mean, i.e. over 0.38 x 0.38 mm, of the
   // blocks with photometric depth). The neighbours come from a copy with a one-block border where
@@ -336,7 +338,7 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
   diag.markers_in_contact = static_cast<int>(p_in.size());
   msg.mean_shear_mm = Eigen::Vector2d::Zero();
   msg.slip_indicator = 0;
-  if (!p_in.empty()) {
+  if (msg.in_contact && !p_in.empty()) {
     Eigen::Vector2d pm = Eigen::Vector2d::Zero(), dm = Eigen::Vector2d::Zero();
     for (std::size_t i = 0; i < p_in.size(); ++i) {
       pm += p_in[i];

@@ -8,7 +8,8 @@
 //   reference frame are not followed: a real pipeline must re-reference then too;
 // - contact mask: on 2 x 2 pixel blocks, mean over the block of sum_c |I_c - gain_c B_c| (DN) above a
 //   threshold; blocks with marker or dead pixels (luma ratio below dark_ratio), and their 4 neighbours, are excluded and
-//   take the majority of the valid blocks around their hole (one hole per marker); a 3 x 3 opening then removes isolated noise blocks;
+//   take the majority of the valid blocks around their hole (one hole per marker); an opening with a
+//   3 x 3 cross (5 blocks) then removes isolated noise blocks;
 // - depth: photometric inversion of the render model's shading (tactile_render.h) without the
 //   specular term, per block: with g_c = ratio_c * S_flat, v = L^-1 g = att * (kd n + (0, 0, ka / s)),
 //   |n| = 1 gives a quadratic in att, and d = r0 (1 - att^-1/2). The pipeline knows the optics

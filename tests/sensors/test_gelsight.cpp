@@ -171,6 +171,29 @@ TEST(GelSight, SlidingMovesInContactMarkersInTheDirectionOfSlip) {
   EXPECT_LT(far * pad.params().grid.mm_per_px, 0.1);
 }
 
+// A mask below the pipeline's minimum area is no contact, and the message then carries no contact
+// signal at all (it carried the area, centroid, shear and slip of what it had just rejected). The
+// same sheared press with the minimum raised above the patch's area.
+TEST(GelSight, AMaskBelowTheMinimumAreaCarriesNoContactSignal) {
+  GelSightParams p;
+  GelSightModel seen(p, Rng(21));
+  const TactileMsg m = seen.sense(33'000, withShear(flatPunch(4.0, 3.0, 0.6), 0.3, 0.1));
+  ASSERT_TRUE(m.in_contact);
+  ASSERT_GT(m.contact_area_mm2, 40.0);
+  ASSERT_GT(m.mean_shear_mm.norm(), 0.2);
+  p.pipeline.min_contact_area_mm2 = 1.2 * m.contact_area_mm2;
+  GelSightModel rejected(p, Rng(21));
+  const TactileMsg r = rejected.sense(33'000, withShear(flatPunch(4.0, 3.0, 0.6), 0.3, 0.1));
+  EXPECT_FALSE(r.in_contact);
+  EXPECT_EQ(r.contact_area_mm2, 0.0);
+  EXPECT_EQ(r.contact_centroid_mm, Eigen::Vector2d::Zero());
+  EXPECT_EQ(r.normal_force_estimate_N, 0.0);
+  EXPECT_EQ(r.max_indentation_mm, 0.0);
+  EXPECT_EQ(r.mean_shear_mm, Eigen::Vector2d::Zero());
+  EXPECT_EQ(r.slip_indicator, 0.0);
+  EXPECT_EQ(r.rgb, m.rgb);  // the image is the same: only the pipeline's verdict changed
+}
+
 TEST(GelSight, MarkersReturnToRestWhenTheContactEnds) {
   // The marker dots are redrawn only where markers moved: after a sheared press the untouched
   // frame must be the same image as a pad that was never touched (same seed, same frame count).
