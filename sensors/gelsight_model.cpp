@@ -66,6 +66,7 @@ GelSightModel::GelSightModel(const GelSightParams& params, const Rng& rng, int f
       features_(params.grid, params.optics, bg_, resolvedPipeline(params)) {
   const TactileGrid& g = params.grid;
   TWIN_DEMAND(g.width_px >= 8 && g.height_px >= 8 && g.mm_per_px > 0, "tactile grid too small");
+  TWIN_DEMAND(params.gel.spread_sigma_mm / g.mm_per_px <= kMaxBlurSigmaPx, "gel spreading wider than the blur takes");
   TWIN_DEMAND(params.gel.thickness_mm > 0 && params.gel.thickness_mm < params.optics.light_distance_mm,
               "gel thickness must be positive and below the LED distance");
   TWIN_DEMAND(params.gel.shear_decay_mm > 0, "shear decay length must be positive");

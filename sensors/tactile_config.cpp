@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "sensors/tactile_heightmap.h"
 
 namespace twin {
 namespace {
@@ -105,6 +106,19 @@ GelSightParams loadGelSightParams(const ConfigNode& node) {
     d.blur_sigma_px = n->numberIn("blur_sigma_px", d.blur_sigma_px, 0.0, 10.0);
     d.dead_pixel_fraction = n->numberIn("dead_pixel_fraction", d.dead_pixel_fraction, 0.0, 1.0);
     d.recalibration_depth_offset_mm = n->numberIn("recalibration_depth_offset_mm", d.recalibration_depth_offset_mm, -5.0, 5.0);
+  }
+  // The spreading is a Gaussian of spread_sigma_mm on the pixel grid, whose kernel stops at 3 sigma
+  // <= 31 px: a finer grid or a wider spreading than that is refused, not blurred with a cut kernel.
+  const double sigma_px = p.gel.spread_sigma_mm / p.grid.mm_per_px;
+  if (sigma_px > kMaxBlurSigmaPx) {
+    std::ostringstream m;
+    m << std::setprecision(4) << "a gel spreading of " << p.gel.spread_sigma_mm << " mm is " << sigma_px
+      << " px on a grid of " << p.grid.mm_per_px << " mm/px; at most " << kMaxBlurSigmaPx
+      << " px (3 sigma = 31 px): lower gel.spread_sigma_mm to at most " << kMaxBlurSigmaPx * p.grid.mm_per_px
+      << " mm or coarsen grid.mm_per_px to at least " << p.gel.spread_sigma_mm / kMaxBlurSigmaPx;
+    const auto gel = node.optionalMap("gel");
+    if (gel && gel->has("spread_sigma_mm")) gel->fail("spread_sigma_mm", m.str());
+    node.map("grid").fail("mm_per_px", m.str());
   }
   return p;
 }

@@ -60,9 +60,9 @@ PixelBox PixelBox::grown(int r, int width_px, int height_px) const {
 PixelBox gaussianBlur(std::vector<float>& img, int W, int H, double sigma_px, const PixelBox& roi,
                       std::vector<float>& scratch) {
   if (sigma_px <= 0 || roi.empty()) return roi;
-  const int r = std::max(1, static_cast<int>(std::ceil(3.0 * sigma_px)));
+  TWIN_DEMAND(sigma_px <= kMaxBlurSigmaPx, "blur sigma above " + std::to_string(kMaxBlurSigmaPx) + " px");
   float k[64];
-  const int rr = std::min(r, 31);
+  const int rr = std::max(1, static_cast<int>(std::ceil(3.0 * sigma_px)));  // <= 30
   float sum = 0;
   for (int i = -rr; i <= rr; ++i) sum += (k[i + rr] = static_cast<float>(std::exp(-0.5 * i * i / (sigma_px * sigma_px))));
   for (int i = 0; i <= 2 * rr; ++i) k[i] /= sum;

@@ -112,8 +112,12 @@ void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& in
                           PixelBox& box, double lift_mm = 0, PenetrationSlopes* slopes = nullptr,
                           RasterScratch* scratch = nullptr);
 
+/// The widest blur gaussianBlur takes: its kernel reaches 3 sigma, at most 31 px each side.
+constexpr double kMaxBlurSigmaPx = 10.0;
+
 /// Separable Gaussian blur of a single-channel image in place, restricted to `roi` grown by the
-/// kernel radius (3 sigma); pixels outside that are untouched. sigma_px <= 0 does nothing.
+/// kernel radius (3 sigma); pixels outside that are untouched. sigma_px <= 0 does nothing;
+/// sigma_px above kMaxBlurSigmaPx is an InvariantError (a cut kernel would no longer be a Gaussian).
 /// Returns the grown region. scratch is resized as needed (no allocation once warm).
 PixelBox gaussianBlur(std::vector<float>& img, int width_px, int height_px, double sigma_px, const PixelBox& roi,
                       std::vector<float>& scratch);

@@ -64,3 +64,17 @@ TEST(TactileConfig, ClearErrors) {
   EXPECT_NE(m.find("unknown key"), std::string::npos) << m;
   EXPECT_EQ(errorOf("{}\n"), "");
 }
+
+// The gel's spreading is a Gaussian on the pixel grid whose kernel stops at 31 px (3 sigma): a
+// spreading wider than 10 px is refused, naming the key that made it so, not blurred with a cut
+// kernel (2 mm on the default 0.0634 mm grid is 31.5 px; 0.15 mm on a 0.001 mm grid, 150 px).
+TEST(TactileConfig, SpreadingWiderThanTheBlurTakesIsAnError) {
+  std::string m = errorOf("gel: {spread_sigma_mm: 2.0}\n");
+  EXPECT_NE(m.find("field 'gel.spread_sigma_mm'"), std::string::npos) << m;
+  EXPECT_NE(m.find("at most 10 px"), std::string::npos) << m;
+  m = errorOf("grid: {mm_per_px: 0.001}\n");
+  EXPECT_NE(m.find("field 'grid.mm_per_px'"), std::string::npos) << m;
+  EXPECT_NE(m.find("at least 0.015"), std::string::npos) << m;
+  EXPECT_EQ(errorOf("gel: {spread_sigma_mm: 0.6}\n"), "");  // 9.5 px
+  EXPECT_EQ(errorOf("grid: {width_px: 160, height_px: 120, mm_per_px: 0.127}\ngel: {spread_sigma_mm: 1.2}\n"), "");
+}
