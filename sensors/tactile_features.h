@@ -34,7 +34,10 @@
 namespace twin {
 
 struct TactilePipelineParams {
-  double contact_threshold_dn = 12;      ///< block mean of sum_c |I_c - B_c| (noise alone: ~3.6 at sigma 3)
+  /// Block mean of sum_c |I_c - B_c|. Noise alone at sigma 3 DN gives about 7.2 (3 channels x
+  /// E|N(0, 3)| = 2.4; a block's sd about 1.5): 12 is about 3 sd above it, and the opening and the
+  /// minimum area remove the noise blocks that pass.
+  double contact_threshold_dn = 12;
   double min_contact_area_mm2 = 0.1;     ///< smaller masks report in_contact = false
   double dark_ratio = 0.6;               ///< luma / background below this = marker or dead pixel
   double marker_search_radius_mm = 0.9;  ///< markers displaced further are reported lost

@@ -147,4 +147,16 @@ TEST(GelSightDegradation, RecalibrationOffsetShiftsReconstructedDepth) {
   EXPECT_GT(gain, 0.8 * 0.1 * h.contact_area_mm2);
   EXPECT_LE(gain, 0.1 * h.contact_area_mm2 + 0.05);
   EXPECT_FALSE(off.sense(33'000, {}).in_contact);
+  // A negative offset lowers every depth by as much, but none below 0 (no depth can be negative):
+  // the maximum drops by 0.1 mm, and the integral by less than the +0.1 mm offset added, since
+  // the rim shallower than 0.1 mm reads 0 instead of less (measured: 3.47 against 4.12 mm^3).
+  d.recalibration_depth_offset_mm = -0.1;
+  GelSightModel under(withDegradation(d), Rng(7));
+  const TactileMsg u = under.sense(0, sphere(10, 0.6));
+  EXPECT_NEAR(h.max_indentation_mm - u.max_indentation_mm, 0.1, 0.01);
+  const double loss = healthy.diagnostics().indentation_integral_mm3 - under.diagnostics().indentation_integral_mm3;
+  std::printf("recalibration offset +-0.1 mm: integral +%.3f / -%.3f mm^3 (0.1 mm x area %.3f)\n", gain, loss,
+              0.1 * h.contact_area_mm2);
+  EXPECT_GT(loss, 0.5 * gain);
+  EXPECT_LT(loss, 0.95 * gain);
 }
