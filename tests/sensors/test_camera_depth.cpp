@@ -39,6 +39,42 @@ TEST(CameraDepth, PlaneAtHalfMetreMatchesTheNoiseModel) {
   EXPECT_NEAR(sd, rms_mm, 0.3 * rms_mm);
 }
 
+// The D435i's depth RMS grows as Z^2 (RMS = Z^2 s / (f B)): the same plane at 0.4 m and at 1.0 m,
+// whose sd must follow the model at each distance and their ratio (1.0 / 0.4)^2 = 6.25. A noise of
+// the right size at one distance but not growing with it fails here.
+TEST(CameraDepth, NoiseGrowsAsTheSquareOfTheDistance) {
+  CameraSettings s;
+  RgbdCamera cam(s, sharedContext());
+  const auto planeSd = [&](double z_m) {
+    RenderScene scene = frontLitScene();
+    scene.meshes.push_back(square(1, z_m, 3.0, 0.5f));
+    Rng rng(2);
+    const CameraFrameMsg f = cam.capture(scene, 1000, rng);
+    double n = 0, sum = 0, sum2 = 0;
+    for (std::uint16_t d : f.depth_mm)
+      if (d) {
+        n += 1;
+        sum += d;
+        sum2 += static_cast<double>(d) * d;
+      }
+    EXPECT_GT(n, 0.8 * 640 * 480) << "plane at " << z_m << " m";
+    const double mean = sum / n;
+    EXPECT_NEAR(mean, 1000 * z_m, 2.0) << "plane at " << z_m << " m";
+    return std::sqrt(sum2 / n - mean * mean);
+  };
+  const double near_sd = planeSd(0.4), far_sd = planeSd(1.0);
+  const double near_rms = depthNoiseRms_m(0.4, s) * 1000, far_rms = depthNoiseRms_m(1.0, s) * 1000;
+  std::printf("depth sd: %.3f mm at 0.4 m (model %.3f), %.3f mm at 1.0 m (model %.3f), ratio %.3f\n", near_sd, near_rms,
+              far_sd, far_rms, far_sd / near_sd);
+  EXPECT_NEAR(far_rms / near_rms, 6.25, 1e-9);
+  // The image holds whole millimetres: rounding adds a variance of 1/12 mm^2 to the model's
+  // (0.759 -> 0.812 mm at 0.4 m), so the ratio of the sds is 5.85 rather than 6.25.
+  const double near_q = std::sqrt(near_rms * near_rms + 1.0 / 12), far_q = std::sqrt(far_rms * far_rms + 1.0 / 12);
+  EXPECT_NEAR(near_sd, near_q, 0.1 * near_q);
+  EXPECT_NEAR(far_sd, far_q, 0.1 * far_q);
+  EXPECT_NEAR(far_sd / near_sd, far_q / near_q, 0.1 * far_q / near_q);
+}
+
 TEST(CameraDepth, MidGreyPlaneHasNoInvalidPixelsBeyondTheLeftBand) {
   CameraSettings s;
   RgbdCamera cam(s, sharedContext());

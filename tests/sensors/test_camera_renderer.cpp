@@ -80,15 +80,18 @@ TEST(CameraRenderer, SphereProjectsAsThePinholeModelPredicts) {
     std::printf("sphere at (%.2f %.2f %.2f): centre (%.3f, %.3f) vs (%.3f, %.3f), radius %.3f vs %.3f px\n", c.x(), c.y(),
                 c.z(), su_img / n_img, sv_img / n_img, su_ref / n_ref, sv_ref / n_ref, std::sqrt(n_img / M_PI),
                 std::sqrt(n_ref / M_PI));
-    EXPECT_NEAR(su_img / n_img, su_ref / n_ref, 1.0) << "centre u, sphere at " << c.transpose();
-    EXPECT_NEAR(sv_img / n_img, sv_ref / n_ref, 1.0) << "centre v, sphere at " << c.transpose();
-    EXPECT_NEAR(std::sqrt(n_img / M_PI), std::sqrt(n_ref / M_PI), 1.0) << "radius, sphere at " << c.transpose();
+    // Tolerance 0.1 px (measured: centres within 0.01 px, radii within 0.04 px; the sphere is a
+    // tessellated mesh, whose silhouette lies a little inside the true one).
+    EXPECT_NEAR(su_img / n_img, su_ref / n_ref, 0.1) << "centre u, sphere at " << c.transpose();
+    EXPECT_NEAR(sv_img / n_img, sv_ref / n_ref, 0.1) << "centre v, sphere at " << c.transpose();
+    EXPECT_NEAR(std::sqrt(n_img / M_PI), std::sqrt(n_ref / M_PI), 0.1) << "radius, sphere at " << c.transpose();
     // Pinhole projection of the centre (exact for the on-axis sphere, whose image is a circle).
     if (c.x() == 0 && c.y() == 0) {
       const double r_px = K.fx * R / std::sqrt(c.z() * c.z() - R * R);
-      EXPECT_NEAR(std::sqrt(n_img / M_PI), r_px, 1.0);
-      EXPECT_NEAR(su_img / n_img, K.cx, 1.0);
-      EXPECT_NEAR(sv_img / n_img, K.cy, 1.0);
+      std::printf("on-axis sphere: radius %.3f px, pinhole %.3f px\n", std::sqrt(n_img / M_PI), r_px);
+      EXPECT_NEAR(std::sqrt(n_img / M_PI), r_px, 0.1);
+      EXPECT_NEAR(su_img / n_img, K.cx, 0.1);
+      EXPECT_NEAR(sv_img / n_img, K.cy, 0.1);
       // Depth at the centre is z along the optical axis to the near pole: Z - R.
       EXPECT_NEAR(out.depth_m[240 * 640 + 320], c.z() - R, 1e-3);
     }

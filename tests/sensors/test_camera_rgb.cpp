@@ -28,6 +28,28 @@ TEST(CameraRgb, HalfTheLightGivesHalfTheLinearSignal) {
   EXPECT_NEAR(m_half / m_full, 0.5, 0.05);
 }
 
+// Exposure is a linear gain on the scene's radiance before encoding: half the exposure, half the
+// linear signal (as half the light), and double it, double (0.575 -> 1.15 would clip: a darker
+// square, albedo 0.25, keeps it below 1).
+TEST(CameraRgb, ExposureScalesTheLinearSignal) {
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 0.6, 2.0, 0.25f));
+  CameraSettings s;
+  RgbdCamera nominal(s, sharedContext());
+  s.rgb.exposure = 0.5;
+  RgbdCamera half(s, sharedContext());
+  s.rgb.exposure = 2.0;
+  RgbdCamera twice(s, sharedContext());
+  Rng rng(8);
+  const double m1 = meanLinearRgb(nominal.capture(scene, 0, rng).rgb);
+  const double m_half = meanLinearRgb(half.capture(scene, 0, rng).rgb);
+  const double m2 = meanLinearRgb(twice.capture(scene, 0, rng).rgb);
+  std::printf("mean linear RGB: exposure 1 %.4f, 0.5 %.4f (ratio %.4f), 2 %.4f (ratio %.4f)\n", m1, m_half, m_half / m1, m2,
+              m2 / m1);
+  EXPECT_NEAR(m_half / m1, 0.5, 0.05);
+  EXPECT_NEAR(m2 / m1, 2.0, 0.1);
+}
+
 // The fragment shader is generated per variant (light count and kinds, matte or specular). Each
 // variant must give the Blinn-Phong radiance of docs/sensors.md: here at the centre of a square
 // facing the camera, computed on the CPU, for a directional light alone, with a point light added
