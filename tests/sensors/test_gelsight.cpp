@@ -2,6 +2,7 @@
 // the cap formula), marker shear and slip, normal-force calibration, determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -88,7 +89,7 @@ TEST(GelSight, FlatPressGivesUniformPatchGrowingWithIndentation) {
     EXPECT_TRUE(m.in_contact);
     EXPECT_GT(m.contact_area_mm2, last_area);
     EXPECT_GT(m.normal_force_estimate_N, last_force);
-    EXPECT_NEAR(m.max_indentation_mm, d, 0.15 * d + 0.03);
+    EXPECT_NEAR(m.max_indentation_mm, d, 0.04);  // measured: 0.027 mm at most
     EXPECT_LT(m.contact_centroid_mm.norm(), 0.1);
     last_area = m.contact_area_mm2;
     last_force = m.normal_force_estimate_N;
@@ -137,7 +138,34 @@ TEST(GelSight, SpherePressRadiusFollowsCapGeometry) {
       EXPECT_GT(a_meas / std::sqrt(R * d), 1.25) << "the half-space Hertz radius is not this model's";
       EXPECT_NEAR(m.contact_centroid_mm.x(), 1.0, 0.1);
       EXPECT_NEAR(m.contact_centroid_mm.y(), -0.5, 0.1);
-      EXPECT_NEAR(m.max_indentation_mm, d, 0.2 * d + 0.03);
+      // docs/sensors.md: the reconstructed maximum is within 0.03 mm of d (measured: 0.014 at most).
+      EXPECT_NEAR(m.max_indentation_mm, d, 0.03);
+      // Round, within stated tolerances: the mask's second moments about its centroid are the same
+      // in every direction (eigenvalue ratio above 0.88, principal axes within 6 %; measured
+      // 0.91-1.00, the rim's marker holes and noise blocks making it irregular), their mean is a
+      // disc's a^2 / 4 within 3 % (measured within 0.4 %; a square of the same area has 5 % more),
+      // and no block lies beyond 1.15 a (measured 1.02-1.10; a square's corners reach 1.25 a).
+      const TactileDiagnostics& dg = pad.diagnostics();
+      double n = 0, sxx = 0, syy = 0, sxy = 0, reach = 0;
+      for (int by = 0; by < dg.blocks_h; ++by)
+        for (int bx = 0; bx < dg.blocks_w; ++bx) {
+          if (!dg.mask_blocks[static_cast<std::size_t>(by) * dg.blocks_w + bx]) continue;
+          const double x = pad.params().grid.xMm((bx + 0.5) * dg.block_px - 0.5) - m.contact_centroid_mm.x();
+          const double y = pad.params().grid.yMm((by + 0.5) * dg.block_px - 0.5) - m.contact_centroid_mm.y();
+          n += 1;
+          sxx += x * x;
+          syy += y * y;
+          sxy += x * y;
+          reach = std::max(reach, std::hypot(x, y));
+        }
+      ASSERT_GT(n, 0);
+      const double lxx = sxx / n, lyy = syy / n, lxy = sxy / n;
+      const double mean = 0.5 * (lxx + lyy), half_gap = std::sqrt(0.25 * (lxx - lyy) * (lxx - lyy) + lxy * lxy);
+      std::printf("  round: moments' ratio %.3f, mean %.3f mm^2 vs a^2/4 %.3f, reach %.3f a\n",
+                  (mean - half_gap) / (mean + half_gap), mean, a_meas * a_meas / 4, reach / a_meas);
+      EXPECT_GT((mean - half_gap) / (mean + half_gap), 0.88) << "R " << R << " d " << d << ": not round";
+      EXPECT_NEAR(mean / (a_meas * a_meas / 4), 1.0, 0.03) << "R " << R << " d " << d;
+      EXPECT_LT(reach, 1.15 * a_meas) << "R " << R << " d " << d;
     }
   }
 }
