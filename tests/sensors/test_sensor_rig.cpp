@@ -98,11 +98,24 @@ TEST(SensorRig, FirstMessageReflectingAChangeArrivesExactlyAtCapturePlusLatency)
   // frame captured after it differs clearly more (the wrist and gripper have turned).
   ASSERT_GE(rec.frames.size(), 5u);
   const auto& ref = rec.frames.front().m.rgb;
+  const Recorder::Frame* first_frame = nullptr;
   for (const auto& f : rec.frames) {
     const double changed = changedFraction(f.m.rgb, ref);
     if (f.m.capture_us <= change_us) EXPECT_LT(changed, 1e-4) << "frame at " << f.m.capture_us;
     else EXPECT_GT(changed, 1e-3) << "frame at " << f.m.capture_us << " does not show the moved arm";
+    if (!first_frame && changed > 1e-3) first_frame = &f;
   }
+  // The first frame that shows it is the first camera tick after the change (132 ms: whole 33 ms
+  // periods), delivered 18 ms later, to the tick.
+  ASSERT_NE(first_frame, nullptr);
+  const TimeUs first_camera_tick = (change_us / t.camera_period_us + 1) * t.camera_period_us;
+  EXPECT_EQ(first_frame->m.capture_us, first_camera_tick);
+  EXPECT_EQ(first_frame->delivered, first_camera_tick + t.camera_latency_us);
+  // The pads capture on their own ticks, half a frame after the camera (17 ms + k 33 ms), every one
+  // of them, each delivered 12 ms later.
+  ASSERT_FALSE(rec.tactile.empty());
+  for (std::size_t i = 0; i < rec.tactile.size(); ++i)
+    EXPECT_EQ(rec.tactile[i].m.capture_us, t.tactile_phase_us + static_cast<TimeUs>(i / 2) * t.tactile_period_us) << i;
 }
 
 // The rig renders its camera frames on a worker thread from a copy of the scene taken at the
