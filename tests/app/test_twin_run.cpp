@@ -209,18 +209,22 @@ TEST(TwinRun, ClosedLoopTrialStoppedEarlyReportsNoErrorsAsNull) {
 }
 
 // A dump folder that already holds images gets a warning (the run would mix two episodes there)
-// and keeps them. The run is stopped early by an EGL platform that does not exist, after the check.
+// and keeps them, through a whole run that writes its own frames beside them. (It used to stop the
+// run with an EGL platform that does not exist, before any frame was written: nothing could have
+// been deleted.)
 TEST(TwinRun, DumpIntoAnEarlierDumpWarnsAndDeletesNothing) {
   const fs::path dir = freshDir("twin_old_dump");
   fs::create_directories(dir / "d" / "camera");
   std::ofstream(dir / "d" / "camera" / "rgb_9999_t099.0000s.png") << "earlier";
-  const std::string scenario = defaultScenario();
+  const fs::path scenario = writeShortScenario(dir);
   std::string out;
-  setenv("TWIN_EGL_PLATFORM", "no_such_platform", 1);
-  runTwin("run " + scenario + " --out " + (dir / "o").string() + " --dump " + (dir / "d").string(), &out);
-  unsetenv("TWIN_EGL_PLATFORM");
+  // A whole (short) run, so that the new dump is really written beside the earlier image.
+  ASSERT_EQ(runTwin("run " + scenario.string() + " --out " + (dir / "o").string() + " --dump " + (dir / "d").string(), &out),
+            0)
+      << out;
   EXPECT_NE(out.find("already holds 1 image of an earlier dump"), std::string::npos) << out;
   EXPECT_EQ(slurp(dir / "d" / "camera" / "rgb_9999_t099.0000s.png"), "earlier");
+  EXPECT_TRUE(fs::exists(dir / "d" / "camera" / "rgb_0000_t000.0330s.png")) << "the new dump was not written";
   fs::remove_all(dir);
 }
 

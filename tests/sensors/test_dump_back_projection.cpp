@@ -64,7 +64,7 @@ TEST(DumpBackProjection, DepthThroughCameraCsvLandsOnTheTableTop) {
     EpisodeDump dump(dir.string());
     SensorRig rig(settings, scenario.seed, dump);
     rig.start(scene);
-    while (scene.world().time() < 60'000) {  // the frame captured at t = 0 is delivered at 18 ms
+    while (scene.world().time() < 60'000) {  // the first frame, captured at 33 ms, is delivered at 51 ms
       scene.robot().setArmState(q);
       scene.world().step();
       rig.afterStep(scene, scene.world().time());
