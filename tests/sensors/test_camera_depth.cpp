@@ -14,6 +14,24 @@ using namespace twin;
 using namespace twin::sensors;
 using namespace twin::sensors::test;
 
+namespace {
+// The valid pixels of a depth image: how many, their mean and their sd (mm).
+struct DepthStats {
+  double valid = 0, mean_mm = 0, sd_mm = 0;
+};
+DepthStats depthStats(const std::vector<std::uint16_t>& depth_mm) {
+  double n = 0, sum = 0, sum2 = 0;
+  for (std::uint16_t d : depth_mm)
+    if (d) {
+      n += 1;
+      sum += d;
+      sum2 += static_cast<double>(d) * d;
+    }
+  const double mean = n > 0 ? sum / n : 0;
+  return {n, mean, n > 0 ? std::sqrt(sum2 / n - mean * mean) : 0};
+}
+}  // namespace
+
 TEST(CameraDepth, PlaneAtHalfMetreMatchesTheNoiseModel) {
   CameraSettings s;
   RgbdCamera cam(s, sharedContext());
@@ -23,15 +41,9 @@ TEST(CameraDepth, PlaneAtHalfMetreMatchesTheNoiseModel) {
   const CameraFrameMsg f = cam.capture(scene, 1000, rng);
   EXPECT_EQ(f.capture_us, 1000);
   ASSERT_EQ(f.depth_mm.size(), 640u * 480u);
-  double n = 0, sum = 0, sum2 = 0;
-  for (std::uint16_t d : f.depth_mm)
-    if (d) {
-      n += 1;
-      sum += d;
-      sum2 += static_cast<double>(d) * d;
-    }
+  const DepthStats st = depthStats(f.depth_mm);
+  const double n = st.valid, mean = st.mean_mm, sd = st.sd_mm;
   ASSERT_GT(n, 0.9 * 640 * 480);
-  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
   const double rms_mm = depthNoiseRms_m(0.5, s) * 1000;
   EXPECT_NEAR(rms_mm, 1.19, 0.01);  // 0.5^2 * 0.08 / (337.2 px * 0.05 m)
   std::printf("plane at 0.5 m: mean %.3f mm, sd %.3f mm, model RMS %.3f mm, %.0f valid\n", mean, sd, rms_mm, n);
@@ -49,18 +61,10 @@ TEST(CameraDepth, NoiseGrowsAsTheSquareOfTheDistance) {
     RenderScene scene = frontLitScene();
     scene.meshes.push_back(square(1, z_m, 3.0, 0.5f));
     Rng rng(2);
-    const CameraFrameMsg f = cam.capture(scene, 1000, rng);
-    double n = 0, sum = 0, sum2 = 0;
-    for (std::uint16_t d : f.depth_mm)
-      if (d) {
-        n += 1;
-        sum += d;
-        sum2 += static_cast<double>(d) * d;
-      }
-    EXPECT_GT(n, 0.8 * 640 * 480) << "plane at " << z_m << " m";
-    const double mean = sum / n;
-    EXPECT_NEAR(mean, 1000 * z_m, 2.0) << "plane at " << z_m << " m";
-    return std::sqrt(sum2 / n - mean * mean);
+    const DepthStats st = depthStats(cam.capture(scene, 1000, rng).depth_mm);
+    EXPECT_GT(st.valid, 0.8 * 640 * 480) << "plane at " << z_m << " m";
+    EXPECT_NEAR(st.mean_mm, 1000 * z_m, 2.0) << "plane at " << z_m << " m";
+    return st.sd_mm;
   };
   const double near_sd = planeSd(0.4), far_sd = planeSd(1.0);
   const double near_rms = depthNoiseRms_m(0.4, s) * 1000, far_rms = depthNoiseRms_m(1.0, s) * 1000;
