@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "sensors/gelsight_model.h"
 
@@ -118,7 +119,41 @@ TEST(GelSightDegradation, BlurSoftensMarkersAndEdges) {
   std::printf("blur: darkest %d vs %d, gradient %.0f vs %.0f\n", darkest(b), darkest(s), gradient(b), gradient(s));
   EXPECT_GT(darkest(b), darkest(s) + 30);  // marker centres wash out
   EXPECT_LT(gradient(b), 0.85 * gradient(s));
-  EXPECT_EQ(blurred.diagnostics().markers_lost, 0);  // still trackable at 3 px
+  EXPECT_EQ(blurred.diagnostics().markers_lost, 0);  // still trackable at 3 px, at rest
+}
+
+// With the sensor's noise, a sheared press through a gel blurred by 1 px (the degraded-sensors
+// scenario's) reads as the sharp pad does: no false contact at rest, the markers in the contact
+// tracked, the 0.2 mm shear read. From 1.5 px on the dots' blurred rims, lighter than the
+// pipeline's marker threshold (dark_ratio), differ from its marker-free background by more than
+// the contact threshold and are read as contact: a pad at rest reports 32 mm^2 at 1.5 px and
+// 73 mm^2 at 3 px, and a press's mean shear is diluted by the markers outside it (0.03-0.05 mm for
+// 0.2). A known limit of this pipeline, documented in docs/sensors.md; this test says so until it
+// is lifted.
+TEST(GelSightDegradation, BlurOfOnePixelKeepsTheSignalsAndWiderBlurIsReadAsContactAtTheDots) {
+  TactileContactInput press = sphere(10, 0.6);
+  press.shear_G_mm.assign(press.vertices_G_mm.size(), Eigen::Vector2f(0.2f, 0.0f));
+  const auto run = [&](double blur_px) {
+    TactileDegradation d;
+    d.blur_sigma_px = blur_px;
+    GelSightModel idle(withDegradation(d), Rng(6)), pressed(withDegradation(d), Rng(6));
+    const TactileMsg rest = idle.sense(0, {}), m = pressed.sense(33'000, press);
+    std::printf("blur %.1f px: at rest in_contact %d, %.1f mm^2; pressed %.1f mm^2, shear %.3f mm, %d markers in contact, "
+                "%d lost\n",
+                blur_px, rest.in_contact ? 1 : 0, rest.contact_area_mm2, m.contact_area_mm2, m.mean_shear_mm.x(),
+                pressed.diagnostics().markers_in_contact, pressed.diagnostics().markers_lost);
+    return std::make_pair(rest, std::make_pair(m, pressed.diagnostics()));
+  };
+  const auto sharp = run(0.0), one = run(1.0), three = run(3.0);
+  EXPECT_FALSE(one.first.in_contact);
+  EXPECT_NEAR(one.second.first.contact_area_mm2, sharp.second.first.contact_area_mm2, 0.05 * sharp.second.first.contact_area_mm2);
+  EXPECT_NEAR(one.second.first.mean_shear_mm.x(), 0.2, 0.02);
+  EXPECT_GE(one.second.second.markers_in_contact, 6);
+  EXPECT_EQ(one.second.second.markers_lost, 0);
+  // The known limit at 3 px.
+  EXPECT_TRUE(three.first.in_contact);
+  EXPECT_GT(three.first.contact_area_mm2, 30.0);
+  EXPECT_LT(three.second.first.mean_shear_mm.x(), 0.1);
 }
 
 TEST(GelSightDegradation, DeadPixelsAreBlackAtTheSetFractionAndIgnored) {
