@@ -14,9 +14,22 @@ add_library(twin_sensors ${TWIN_SENSORS_SOURCES})
 # only without trapping math (no value changes: floating-point exceptions are not trapped here).
 # No fused multiply-adds, which would change values between CPUs (vector_clones.h). The rest of
 # the project stays at the build type's level.
-set_source_files_properties(contact_cells.cpp image_noise.cpp tactile_block_mask.cpp tactile_features.cpp tactile_feature_rows.cpp
-  tactile_heightmap.cpp tactile_rasterizer.cpp tactile_render.cpp gelsight_model.cpp gelsight_markers.cpp d435i_rows.cpp winkler_gel.cpp
+set(TWIN_SENSORS_VECTOR_SOURCES contact_cells.cpp image_noise.cpp tactile_block_mask.cpp tactile_features.cpp
+  tactile_feature_rows.cpp tactile_heightmap.cpp tactile_rasterizer.cpp tactile_render.cpp gelsight_model.cpp
+  gelsight_markers.cpp d435i_rows.cpp winkler_gel.cpp)
+set_source_files_properties(${TWIN_SENSORS_VECTOR_SOURCES}
   PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off>")
+# vector_clones.h's x86-64-v4 clones have FMA instructions: only -ffp-contract=off keeps them from
+# fusing, and so their values equal the other clones'. A source that includes it must be above.
+foreach(src ${TWIN_SENSORS_SOURCES})
+  file(READ ${src} text)
+  get_filename_component(name ${src} NAME)
+  string(FIND "${text}" "sensors/vector_clones.h" at)
+  if(NOT at EQUAL -1 AND NOT name IN_LIST TWIN_SENSORS_VECTOR_SOURCES)
+    message(FATAL_ERROR "sensors/${name} includes vector_clones.h but is not in TWIN_SENSORS_VECTOR_SOURCES "
+                        "(sensors/CMakeLists.txt): it must be built with -ffp-contract=off")
+  endif()
+endforeach()
 target_include_directories(twin_sensors PUBLIC ${CMAKE_SOURCE_DIR})
 # Only twin_core: the camera takes its scene as plain data (RenderScene) and no sensor source here
 # includes sim/ yet; add twin_sim (DESIGN.md allows a read-only view) when one does. libpng is

@@ -10,7 +10,7 @@ namespace twin::sensors::d435i_rows {
 // The hash's two 64-bit multiplies per pixel are one instruction each with AVX-512 (vpmullq) and
 // three with AVX2: with the x86-64-v4 clone the synthetic frame's depth model took 1.45 ms
 // instead of 1.85 ms with AVX2 alone.
-TWIN_INTEGER_CLONES
+TWIN_VECTOR_CLONES
 void depthDrawsRow(std::uint64_t seed, std::uint64_t first, const float* __restrict gauss, DepthDraws draws, int n) {
   float* __restrict normal = draws.normal;
   float* __restrict uniform = draws.uniform;

@@ -11,39 +11,53 @@ namespace {
 
 // dst[t] = sum_j k[j] src_j[t] over j = 0 .. taps - 1, added in that order for each t (the value a
 // zeroed row gets from one tap after another: the taps are products of non-negative values, never
-// -0), with src_j = rows[j]. kConvolveBlock outputs at a time stay in registers through all the
-// taps (four independent vectors, so the additions do not wait on each other), and a row is done
-// in whole blocks: t runs up to n rounded up to a block, so the caller gives that much room to
-// read and write (what lies past n is computed and not used).
-constexpr int kConvolveBlock = 32;
-int roundUpToBlock(int n) { return (n + kConvolveBlock - 1) / kConvolveBlock * kConvolveBlock; }
+// -0), with src_j = rows[j]. A block of outputs at a time stays in registers through all the taps
+// (four independent vectors, so the additions do not wait on each other), and a row is done in whole
+// blocks: t runs up to n rounded up to a block, so the caller gives that much room to read and
+// write (what lies past n is computed and not used). Blocks are 32 outputs (four vectors of eight),
+// or 64 (four of sixteen) on a CPU with AVX-512: the same sums, so the same bits.
+constexpr int kMaxConvolveBlock = 64;
+int roundUpTo(int n, int block) { return (n + block - 1) / block * block; }
 
-// Eight floats in a vector register (two on the SSE2 baseline), at any float address. Written as GCC
-// vector types: left to itself, the vectoriser kept 32 accumulators in memory and added one float at
-// a time.
+// Eight or sixteen floats in a vector register (two or four on the SSE2 baseline), at any float
+// address. Written as GCC vector types: left to itself, the vectoriser kept 32 accumulators in
+// memory and added one float at a time.
 using Float8 = float __attribute__((vector_size(32), aligned(4), __may_alias__));
+using Float16 = float __attribute__((vector_size(64), aligned(4), __may_alias__));
 
-TWIN_VECTOR_CLONES
-void convolveRows(const float* const* rows, const float* k, int taps, int n, float* __restrict dst) {
-  static_assert(kConvolveBlock == 32, "four vectors of eight");
-  for (int t = 0; t < n; t += kConvolveBlock) {
-    const Float8* r0 = reinterpret_cast<const Float8*>(rows[0] + t);
-    Float8 a0 = k[0] * r0[0], a1 = k[0] * r0[1], a2 = k[0] * r0[2], a3 = k[0] * r0[3];
+template <typename V>
+__attribute__((always_inline)) inline void convolveBlocks(const float* const* rows, const float* k, int taps, int n,
+                                                          float* __restrict dst) {
+  constexpr int kBlock = 4 * static_cast<int>(sizeof(V) / sizeof(float));
+  for (int t = 0; t < n; t += kBlock) {
+    const V* r0 = reinterpret_cast<const V*>(rows[0] + t);
+    V a0 = k[0] * r0[0], a1 = k[0] * r0[1], a2 = k[0] * r0[2], a3 = k[0] * r0[3];
     for (int j = 1; j < taps; ++j) {
       const float kj = k[j];
-      const Float8* rj = reinterpret_cast<const Float8*>(rows[j] + t);
+      const V* rj = reinterpret_cast<const V*>(rows[j] + t);
       a0 += kj * rj[0];
       a1 += kj * rj[1];
       a2 += kj * rj[2];
       a3 += kj * rj[3];
     }
-    Float8* out = reinterpret_cast<Float8*>(dst + t);
+    V* out = reinterpret_cast<V*>(dst + t);
     out[0] = a0;
     out[1] = a1;
     out[2] = a2;
     out[3] = a3;
   }
 }
+
+TWIN_VECTOR_CLONES
+void convolveRows8(const float* const* rows, const float* k, int taps, int n, float* __restrict dst) {
+  convolveBlocks<Float8>(rows, k, taps, n, dst);
+}
+#if TWIN_AVX2_INTRINSICS
+__attribute__((target("arch=x86-64-v4"))) void convolveRows16(const float* const* rows, const float* k, int taps,
+                                                              int n, float* __restrict dst) {
+  convolveBlocks<Float16>(rows, k, taps, n, dst);
+}
+#endif
 
 }  // namespace
 
@@ -58,8 +72,16 @@ PixelBox PixelBox::grown(int r, int width_px, int height_px) const {
 }
 
 PixelBox gaussianBlur(std::vector<float>& img, int W, int H, double sigma_px, const PixelBox& roi,
-                      std::vector<float>& scratch) {
+                      std::vector<float>& scratch, bool allow_avx512) {
   if (sigma_px <= 0 || roi.empty()) return roi;
+#if TWIN_AVX2_INTRINSICS
+  const bool wide = allow_avx512 && cpuHasX86_64V4();
+  const auto convolveRows = wide ? convolveRows16 : convolveRows8;
+#else
+  const bool wide = (static_cast<void>(allow_avx512), false);
+  const auto convolveRows = convolveRows8;
+#endif
+  const int block = wide ? 64 : 32;
   TWIN_DEMAND(sigma_px <= kMaxBlurSigmaPx, "blur sigma above " + std::to_string(kMaxBlurSigmaPx) + " px");
   float k[64];
   const int rr = std::max(1, static_cast<int>(std::ceil(3.0 * sigma_px)));  // <= 30
@@ -73,9 +95,9 @@ PixelBox gaussianBlur(std::vector<float>& img, int W, int H, double sigma_px, co
   // scratch: the horizontal pass's output (W x H, with room for whole blocks (convolveRows) past
   // the last row), then one padded source row and one output row. Zeros at first, so that what is
   // computed past a segment's end, and not used, is finite.
-  const int n_out = out.u1 - out.u0 + 1, n_blocks = roundUpToBlock(n_out), taps = 2 * rr + 1;
-  const std::size_t plane = static_cast<std::size_t>(W) * H + kConvolveBlock;
-  const std::size_t pad_room = static_cast<std::size_t>(roundUpToBlock(W)) + 2 * 31;
+  const int n_out = out.u1 - out.u0 + 1, n_blocks = roundUpTo(n_out, block), taps = 2 * rr + 1;
+  const std::size_t plane = static_cast<std::size_t>(W) * H + kMaxConvolveBlock;
+  const std::size_t pad_room = static_cast<std::size_t>(roundUpTo(W, kMaxConvolveBlock)) + 2 * 31;
   if (scratch.size() < plane + 2 * pad_room) scratch.assign(plane + 2 * pad_room, 0.f);
   float* pad = scratch.data() + plane;
   float* row_out = pad + pad_room;

@@ -118,9 +118,10 @@ constexpr double kMaxBlurSigmaPx = 10.0;
 /// Separable Gaussian blur of a single-channel image in place, restricted to `roi` grown by the
 /// kernel radius (3 sigma); pixels outside that are untouched. sigma_px <= 0 does nothing;
 /// sigma_px above kMaxBlurSigmaPx is an InvariantError (a cut kernel would no longer be a Gaussian).
-/// Returns the grown region. scratch is resized as needed (no allocation once warm).
+/// Returns the grown region. scratch is resized as needed (no allocation once warm). The same bits
+/// with and without AVX-512 (allow_avx512 = false forces the 8-lane path, for the test that says so).
 PixelBox gaussianBlur(std::vector<float>& img, int width_px, int height_px, double sigma_px, const PixelBox& roi,
-                      std::vector<float>& scratch);
+                      std::vector<float>& scratch, bool allow_avx512 = true);
 
 /// A triangulated height field z = z_of_xy(x, y) (mm, in G) over [x0, x1] x [y0, y1] with nx x ny
 /// vertices: test indenters and calibration presses (sphere caps, flat punches).

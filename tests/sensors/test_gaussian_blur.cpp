@@ -1,8 +1,9 @@
 // The gel's spreading blur (gaussianBlur, sensors/tactile_heightmap.h) computes rows in whole
-// blocks of 32 outputs, writing past a segment's end into room it then drops. Against the plain
-// definition (separable, edges repeated, the same taps added in the same order), bit for bit, on
-// images narrower than a block and wider, sub-rectangles at the edges and inside, and several
-// sigmas; pixels outside the grown region stay untouched.
+// blocks of 32 outputs (64 with AVX-512), writing past a segment's end into room it then drops.
+// Against the plain definition (separable, edges repeated, the same taps added in the same order),
+// bit for bit, on images narrower than a block and wider, sub-rectangles at the edges and inside,
+// and several sigmas, by the 8-lane path and by the 16-lane one (the same 8-lane path again on a
+// CPU without AVX-512); pixels outside the grown region stay untouched.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -47,29 +48,30 @@ TEST(GaussianBlur, EqualsThePlainSeparableDefinitionBitForBit) {
   Rng rng(3);
   std::vector<float> scratch;  // shared across sizes, as the pads share theirs across frames
   int cases = 0;
-  for (const int W : {8, 31, 33, 70, 320})
-    for (const int H : {8, 45})
-      for (const double sigma : {0.4, 2.37, 6.0}) {
-        const PixelBox rois[] = {{0, 0, W - 1, H - 1}, {W / 3, H / 4, W / 2, H / 2}, {W - 2, H - 3, W - 1, H - 1}};
-        for (const PixelBox& roi : rois) {
-          std::vector<float> img(static_cast<std::size_t>(W) * H);
-          for (float& x : img) x = static_cast<float>(rng.uniform(0.0, 2.0));
-          const std::vector<float> before = img;
-          const PixelBox out = gaussianBlur(img, W, H, sigma, roi, scratch);
-          const int r = std::min(31, std::max(1, static_cast<int>(std::ceil(3.0 * sigma))));
-          const PixelBox expected_out = roi.grown(r, W, H);
-          ASSERT_EQ(out.u0, expected_out.u0);
-          ASSERT_EQ(out.u1, expected_out.u1);
-          ASSERT_EQ(out.v0, expected_out.v0);
-          ASSERT_EQ(out.v1, expected_out.v1);
-          const std::vector<float> want = referenceBlur(before, W, H, sigma, out);
-          for (std::size_t i = 0; i < img.size(); ++i)
-            ASSERT_EQ(img[i], want[i]) << W << " x " << H << ", sigma " << sigma << ", pixel " << i % W << ", "
-                                       << i / W;
-          ++cases;
+  for (const bool allow_avx512 : {true, false})
+    for (const int W : {8, 31, 33, 70, 130, 320})
+      for (const int H : {8, 45})
+        for (const double sigma : {0.4, 2.37, 6.0}) {
+          const PixelBox rois[] = {{0, 0, W - 1, H - 1}, {W / 3, H / 4, W / 2, H / 2}, {W - 2, H - 3, W - 1, H - 1}};
+          for (const PixelBox& roi : rois) {
+            std::vector<float> img(static_cast<std::size_t>(W) * H);
+            for (float& x : img) x = static_cast<float>(rng.uniform(0.0, 2.0));
+            const std::vector<float> before = img;
+            const PixelBox out = gaussianBlur(img, W, H, sigma, roi, scratch, allow_avx512);
+            const int r = std::min(31, std::max(1, static_cast<int>(std::ceil(3.0 * sigma))));
+            const PixelBox expected_out = roi.grown(r, W, H);
+            ASSERT_EQ(out.u0, expected_out.u0);
+            ASSERT_EQ(out.u1, expected_out.u1);
+            ASSERT_EQ(out.v0, expected_out.v0);
+            ASSERT_EQ(out.v1, expected_out.v1);
+            const std::vector<float> want = referenceBlur(before, W, H, sigma, out);
+            for (std::size_t i = 0; i < img.size(); ++i)
+              ASSERT_EQ(img[i], want[i]) << W << " x " << H << (allow_avx512 ? ", wide" : ", 8 lanes") << ", sigma "
+                                         << sigma << ", pixel " << i % W << ", " << i / W;
+            ++cases;
+          }
         }
-      }
-  EXPECT_EQ(cases, 90);
+  EXPECT_EQ(cases, 216);
 }
 
 TEST(GaussianBlur, NothingHappensWithoutSigmaOrRegion) {
