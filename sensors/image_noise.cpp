@@ -85,9 +85,39 @@ __attribute__((target("avx2"))) void noisyBlocksAvx2(const float* clean, std::ui
   _mm256_storeu_si256(reinterpret_cast<__m256i*>(lane), a);
   _mm256_storeu_si256(reinterpret_cast<__m256i*>(lane + 8), b);
 }
+
+// The same values again with the 16 lanes in one AVX-512 register: the same operations in the same
+// order (this file is built with -ffp-contract=off, so x86-64-v4's FMA is not formed), and values
+// already in [0, 255] narrow to bytes unchanged. (GCC 12's AVX-512 headers trip its own
+// -Wmaybe-uninitialized on their placeholder vectors, GCC bug 105593: silenced for this function.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+__attribute__((target("arch=x86-64-v4"))) void noisyBlocksAvx512(const float* clean, std::uint8_t* out, int count,
+                                                                 float scale, float offset, std::uint32_t* lane) {
+  __m512i x = _mm512_loadu_si512(lane);
+  const __m512i m = _mm512_set1_epi32(0xff);
+  const __m512 s = _mm512_set1_ps(scale), o = _mm512_set1_ps(offset);
+  for (int j = 0; j < count; j += kLanes) {
+    x = _mm512_xor_si512(x, _mm512_slli_epi32(x, 13));
+    x = _mm512_xor_si512(x, _mm512_srli_epi32(x, 17));
+    x = _mm512_xor_si512(x, _mm512_slli_epi32(x, 5));
+    const __m512i sum = _mm512_add_epi32(
+        _mm512_add_epi32(_mm512_and_si512(x, m), _mm512_and_si512(_mm512_srli_epi32(x, 8), m)),
+        _mm512_add_epi32(_mm512_and_si512(_mm512_srli_epi32(x, 16), m), _mm512_srli_epi32(x, 24)));
+    __m512 v = _mm512_add_ps(_mm512_loadu_ps(clean + j), _mm512_mul_ps(_mm512_cvtepi32_ps(sum), s));
+    v = _mm512_add_ps(v, o);
+    v = _mm512_min_ps(_mm512_max_ps(v, _mm512_setzero_ps()), _mm512_set1_ps(255.f));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + j), _mm512_cvtepi32_epi8(_mm512_cvttps_epi32(v)));
+  }
+  _mm512_storeu_si512(lane, x);
+}
+#pragma GCC diagnostic pop
 #endif
 
-void quantiseImage(const float* clean, std::uint8_t* out, int count, float sigma, std::uint64_t seed, bool allow_avx2) {
+}  // namespace
+
+void quantiseWithNoise(const float* clean, std::uint8_t* out, int count, float sigma, std::uint64_t seed,
+                       NoiseVectorPath path) {
   if (!(sigma > 0)) {
     for (int j = 0; j < count; ++j) out[j] = quantise(clean[j]);
     return;
@@ -97,28 +127,21 @@ void quantiseImage(const float* clean, std::uint8_t* out, int count, float sigma
   const float scale = sigma * kInvStd, offset = -kMean * scale + 0.5f;
   const int whole = count / kLanes * kLanes;
 #if TWIN_AVX2_INTRINSICS
-  const bool avx2 = allow_avx2 && cpuHasAvx2();
+  const bool avx2 = path != NoiseVectorPath::kPortable && cpuHasAvx2();
 #else
-  const bool avx2 = (static_cast<void>(allow_avx2), false);
+  const bool avx2 = (static_cast<void>(path), false);
 #endif
   if (avx2) {
 #if TWIN_AVX2_INTRINSICS
-    noisyBlocksAvx2(clean, out, whole, scale, offset, lane);
+    if (path == NoiseVectorPath::kWidest && cpuHasX86_64V4())
+      noisyBlocksAvx512(clean, out, whole, scale, offset, lane);
+    else
+      noisyBlocksAvx2(clean, out, whole, scale, offset, lane);
 #endif
   } else {
     noisyBlocksPortable(clean, out, whole, scale, offset, lane);
   }
   for (int j = whole, l = 0; j < count; ++j, ++l) out[j] = noisyValue(clean[j], lane[l], scale, offset);
-}
-
-}  // namespace
-
-void quantiseWithNoise(const float* clean, std::uint8_t* out, int count, float sigma, std::uint64_t seed) {
-  quantiseImage(clean, out, count, sigma, seed, true);
-}
-
-void quantiseWithNoisePortable(const float* clean, std::uint8_t* out, int count, float sigma, std::uint64_t seed) {
-  quantiseImage(clean, out, count, sigma, seed, false);
 }
 
 }  // namespace twin

@@ -11,12 +11,13 @@
 
 namespace twin {
 
+/// Which vector code runs the 16 lanes: the widest this CPU has (AVX-512, else AVX2), AVX2 at most,
+/// or none (the portable loop, the reference the others are tested against). All give the same bytes.
+enum class NoiseVectorPath { kWidest, kAvx2AtMost, kPortable };
+
 /// out[j] = clamp(round(clean[j] + sigma * n_j), 0, 255) for j < count, n_j unit-variance noise
 /// drawn from `seed`; sigma <= 0 quantises without noise.
-/// Runs the lanes in AVX2 registers where the CPU has them, else quantiseWithNoisePortable.
-void quantiseWithNoise(const float* clean, std::uint8_t* out, int count, float sigma, std::uint64_t seed);
-
-/// The same bytes without explicit vector code: the reference the AVX2 path is tested against.
-void quantiseWithNoisePortable(const float* clean, std::uint8_t* out, int count, float sigma, std::uint64_t seed);
+void quantiseWithNoise(const float* clean, std::uint8_t* out, int count, float sigma, std::uint64_t seed,
+                       NoiseVectorPath path = NoiseVectorPath::kWidest);
 
 }  // namespace twin

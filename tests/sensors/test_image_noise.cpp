@@ -61,16 +61,19 @@ TEST(ImageNoise, SameSeedSameImageAndNoNoiseQuantisesExactly) {
   EXPECT_EQ(out, (std::vector<std::uint8_t>{0, 0, 0, 1, 128, 255, 255}));
 }
 
-TEST(ImageNoise, VectorPathGivesThePortablePathsBytes) {
+TEST(ImageNoise, VectorPathsGiveThePortablePathsBytes) {
   // Values across the whole range and beyond it, so both clamps and every rounding case are hit;
   // an odd length runs the tail too.
   const int n = 3 * 320 * 240 + 7;
   std::vector<float> clean(n);
   for (int i = 0; i < n; ++i) clean[i] = -20.f + 295.f * static_cast<float>((i * 7919) % 10007) / 10007.f;
+  // The widest path is AVX-512 where the CPU has it, else AVX2 (then the same as the second).
   for (float sigma : {0.f, 0.7f, 3.f, 40.f}) {
-    std::vector<std::uint8_t> fast(n), reference(n);
-    quantiseWithNoise(clean.data(), fast.data(), n, sigma, 99);
-    quantiseWithNoisePortable(clean.data(), reference.data(), n, sigma, 99);
-    EXPECT_EQ(fast, reference) << "sigma " << sigma;
+    std::vector<std::uint8_t> widest(n), avx2(n), reference(n);
+    quantiseWithNoise(clean.data(), widest.data(), n, sigma, 99, NoiseVectorPath::kWidest);
+    quantiseWithNoise(clean.data(), avx2.data(), n, sigma, 99, NoiseVectorPath::kAvx2AtMost);
+    quantiseWithNoise(clean.data(), reference.data(), n, sigma, 99, NoiseVectorPath::kPortable);
+    EXPECT_EQ(widest, reference) << "sigma " << sigma;
+    EXPECT_EQ(avx2, reference) << "sigma " << sigma;
   }
 }
