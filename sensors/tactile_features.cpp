@@ -46,6 +46,39 @@ void invertShading(const float* __restrict s0, const float* __restrict s1, const
     depth_mm[i] = static_cast<float>(std::max(0.0, d + p.offset_mm));
   }
 }
+// The 3 x 3 block mean of the blocks with photometric depth around each block bx < bw of one row,
+// for the contact blocks (mask) with at least 5 of them, else 0: `depth` and `lit` are the padded
+// copies' rows by .. by + 2 (one-block border, 0 where no depth), row pitch pw. One block per lane,
+// each sum added in the same order as a block taken alone (rows, then columns).
+TWIN_VECTOR_CLONES
+void blockMeansRow(const float* __restrict depth, const std::uint8_t* __restrict lit, int pw, int bw,
+                   const std::uint8_t* __restrict mask, double* __restrict mean) {
+  for (int bx = 0; bx < bw; ++bx) {
+    double sum = 0;
+    int n = 0;
+    for (int dy = 0; dy <= 2; ++dy)
+      for (int dx = 0; dx <= 2; ++dx) {
+        sum += depth[dy * pw + bx + dx];
+        n += lit[dy * pw + bx + dx];
+      }
+    mean[bx] = (mask[bx] != 0) & (n >= 5) ? sum / n : 0.0;
+  }
+}
+
+// max(m, x_0 .. x_{n-1}) for finite x >= 0: four running maxima, which give the same value as one
+// (the maximum of a set does not depend on the order it is taken in).
+double maxOf(const double* x, int n, double m) {
+  double m0 = m, m1 = m, m2 = m, m3 = m;
+  int i = 0;
+  for (; i + 4 <= n; i += 4) {
+    m0 = std::max(m0, x[i]);
+    m1 = std::max(m1, x[i + 1]);
+    m2 = std::max(m2, x[i + 2]);
+    m3 = std::max(m3, x[i + 3]);
+  }
+  for (; i < n; ++i) m0 = std::max(m0, x[i]);
+  return std::max(std::max(m0, m1), std::max(m2, m3));
+}
 }  // namespace
 
 double calibrateNormalForce(const std::vector<NormalForceSample>& samples) {
@@ -291,22 +324,13 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
       lit_padded_[kp] = static_cast<std::uint8_t>(lit);
     }
   double integral = 0, dmax = 0;
-  for (int by = 0; by < bh && count > 0; ++by)
-    for (int bx = 0; bx < bw; ++bx) {
-      const int k = by * bw + bx;
-      if (!mask[k]) continue;
-      integral += diag.depth_blocks_mm[k];
-      double sum = 0;
-      int n = 0;
-      for (int dy = 0; dy <= 2; ++dy) {
-        const int row = (by + dy) * pw + bx;
-        for (int dx = 0; dx <= 2; ++dx) {
-          sum += lit_depth_padded_[row + dx];
-          n += lit_padded_[row + dx];
-        }
-      }
-      if (n >= 5) dmax = std::max(dmax, sum / n);
-    }
+  for (int k = 0; k < nb && count > 0; ++k)
+    if (mask[k]) integral += diag.depth_blocks_mm[k];
+  block_means_.resize(bw);
+  for (int by = 0; by < bh && count > 0; ++by) {
+    blockMeansRow(&lit_depth_padded_[by * pw], &lit_padded_[by * pw], pw, bw, &mask[by * bw], block_means_.data());
+    dmax = maxOf(block_means_.data(), bw, dmax);
+  }
   diag.indentation_integral_mm3 = integral * block_area_mm2;
   msg.max_indentation_mm = msg.in_contact ? dmax : 0.0;
   msg.normal_force_estimate_N = msg.in_contact ? params_.normal_force_k_N_per_mm3 * diag.indentation_integral_mm3 : 0.0;

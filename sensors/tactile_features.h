@@ -105,6 +105,7 @@ class TactileFeatureExtractor {
   std::vector<float> samples_, diff_, luma_ratio_;
   std::vector<int> holes_, just_filled_, lit_blocks_;  // lit: contact blocks with photometric data
   std::vector<float> ratio_sums_[3], lit_depth_mm_, lit_depth_padded_;
+  std::vector<double> block_means_;  // one row's 3 x 3 means (extract's noise-robust maximum)
   std::vector<std::uint8_t> lit_padded_;
   std::vector<std::uint8_t> valid_, dark_, filled_;
   BlockMaskScratch mask_scratch_;
