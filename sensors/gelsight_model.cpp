@@ -46,6 +46,18 @@ void litShaded(const float* __restrict bg, const float* __restrict marker_factor
   }
 }
 
+// One row of the gel's slopes where it follows the surface (pressed, 0 < depth < cap) and 0 elsewhere:
+// the thin layer's whole rule, as selects the vectoriser takes.
+TWIN_VECTOR_CLONES
+void pressedSlopesRow(const float* __restrict depth, const float* __restrict sx, const float* __restrict sy, float cap,
+                      int n, float* __restrict gx, float* __restrict gy) {
+  for (int i = 0; i < n; ++i) {
+    const bool follows = (depth[i] > 0.f) & (depth[i] < cap);
+    gx[i] = follows ? sx[i] : 0.f;
+    gy[i] = follows ? sy[i] : 0.f;
+  }
+}
+
 TactilePipelineParams resolvedPipeline(const GelSightParams& p) {
   TactilePipelineParams q = p.pipeline;
   if (q.normal_force_k_N_per_mm3 <= 0) q.normal_force_k_N_per_mm3 = defaultNormalForceK(p.gel);
@@ -152,22 +164,29 @@ void GelSightModel::spreadSlopes(const TactileContactInput& contact, double sigm
   // the depth is (the blur is linear, so these are the spread depth's slopes but for the seams).
   const float cap = static_cast<float>(params_.gel.thickness_mm);
   const float inv2s = static_cast<float>(0.5 / g.mm_per_px);
-  const std::vector<float>* sunk = elastic_ ? &elastic_->surfaceMm() : nullptr;
-  for (int v = region.v0; v <= region.v1; ++v)
-    for (int u = region.u0; u <= region.u1; ++u) {
-      const int i = v * W + u;
-      const float d = truth_.depth_mm[i];
-      if (d > 0.f && d < cap) {
-        gel_slopes_.x[i] = slopes_.x[i];
-        gel_slopes_.y[i] = slopes_.y[i];
-      } else if (sunk && d == 0.f) {  // x grows with u, y with -v (the shader's differences)
-        const std::vector<float>& h = *sunk;
-        gel_slopes_.x[i] = (h[v * W + std::min(u + 1, W - 1)] - h[v * W + std::max(u - 1, 0)]) * inv2s;
-        gel_slopes_.y[i] = (h[std::max(v - 1, 0) * W + u] - h[std::min(v + 1, H - 1) * W + u]) * inv2s;
-      } else {
-        gel_slopes_.x[i] = gel_slopes_.y[i] = 0.f;
-      }
+  const int n = region.u1 - region.u0 + 1;
+  if (!elastic_) {
+    for (int v = region.v0; v <= region.v1; ++v) {
+      const int i = v * W + region.u0;
+      pressedSlopesRow(&truth_.depth_mm[i], &slopes_.x[i], &slopes_.y[i], cap, n, &gel_slopes_.x[i], &gel_slopes_.y[i]);
     }
+  } else {
+    const std::vector<float>& h = elastic_->surfaceMm();
+    for (int v = region.v0; v <= region.v1; ++v)
+      for (int u = region.u0; u <= region.u1; ++u) {
+        const int i = v * W + u;
+        const float d = truth_.depth_mm[i];
+        if (d > 0.f && d < cap) {
+          gel_slopes_.x[i] = slopes_.x[i];
+          gel_slopes_.y[i] = slopes_.y[i];
+        } else if (d == 0.f) {  // x grows with u, y with -v (the shader's differences)
+          gel_slopes_.x[i] = (h[v * W + std::min(u + 1, W - 1)] - h[v * W + std::max(u - 1, 0)]) * inv2s;
+          gel_slopes_.y[i] = (h[std::max(v - 1, 0) * W + u] - h[std::min(v + 1, H - 1) * W + u]) * inv2s;
+        } else {
+          gel_slopes_.x[i] = gel_slopes_.y[i] = 0.f;
+        }
+      }
+  }
   slope_box_ = gaussianBlur(gel_slopes_.x, W, H, sigma_px, region, scratch_);
   gaussianBlur(gel_slopes_.y, W, H, sigma_px, region, scratch_);
 }
