@@ -280,9 +280,15 @@ void GelSightModel::indent(const TactileContactInput& contact) {
     // 1 mm: the shape is rasterised up to that gap first, and again up to the gel's thickness when
     // nothing was within 1 mm or the approach reached it. Each frame is its input's function alone.
     constexpr double kFirstReachMm = 1.0;
+    // The thin layer's shear and slopes are interpolated after the solve, for the pixels it pressed
+    // only (in the grasp about half of those within reach). An elastic gel's solved contact may
+    // differ from the rasterised one, so its attributes come first.
     for (double reach = std::min(kFirstReachMm, t_gel);; reach = t_gel) {
-      rasterizeIndentation(g, contact, 2 * t_gel, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box, reach,
-                           &slopes_, &raster_scratch_);
+      rasterizeDepth(g, contact, 2 * t_gel, truth_.depth_mm, truth_.contact_box, reach, true, raster_scratch_);
+      if (elastic_) {
+        interpolateWinnersAttributes(g, truth_.depth_mm, truth_.contact_box, raster_scratch_, shear_x_, shear_y_,
+                                     &slopes_);
+      }
       if (truth_.contact_box.empty() && reach < t_gel) continue;
       if (elastic_) {
         const ElasticPress r = elastic_->pressWithLoad(truth_.depth_mm, truth_.contact_box, reach, contact.normal_load_N);
@@ -297,6 +303,8 @@ void GelSightModel::indent(const TactileContactInput& contact) {
       truth_.reach_mm = reach;
       if (truth_.approach_mm < reach || reach >= t_gel) break;
     }
+    if (!elastic_)
+      interpolateWinnersAttributes(g, truth_.depth_mm, truth_.contact_box, raster_scratch_, shear_x_, shear_y_, &slopes_);
     return;
   }
   rasterizeIndentation(g, contact, t_gel, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box, 0.0, &slopes_,

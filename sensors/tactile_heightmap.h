@@ -92,10 +92,13 @@ struct RasterTriangle {
 };
 
 /// Working memory of rasterizeIndentation, for a caller that rasterises frame after frame: kept
-/// between calls, nothing is allocated once warm. What it holds between calls means nothing.
+/// between calls, nothing is allocated once warm. Between rasterizeDepth and
+/// interpolateWinnersAttributes it carries the winners from one to the other; otherwise what it
+/// holds between calls means nothing.
 struct RasterScratch {
   std::vector<std::int32_t> winner;        ///< per pixel: the triangle whose penetration it holds
   std::vector<RasterTriangle> triangles;  ///< the triangles drawn, as set up
+  bool with_shear = false, with_slopes = false;  ///< which attributes the triangles were set up with
 };
 
 /// Rasterises the penetration max(0, lift - z), capped at gel_thickness_mm, over the grid: the deepest
@@ -111,6 +114,20 @@ void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& in
                           std::vector<float>& depth_mm, std::vector<float>& shear_x_mm, std::vector<float>& shear_y_mm,
                           PixelBox& box, double lift_mm = 0, PenetrationSlopes* slopes = nullptr,
                           RasterScratch* scratch = nullptr);
+
+/// rasterizeIndentation in its two passes, for a caller that changes the depth in between: the
+/// first writes depth_mm and `box` and keeps, in `scratch`, each pressed pixel's winning triangle
+/// (set up with the input's shear, and with its normals' slopes when want_slopes); the second writes
+/// the winners' shear and slopes where depth_mm > 0 inside `box`. Between them the depth may change
+/// only where the first pass pressed it (a pixel it left at 0 has no winner), as
+/// carryLoadOnWinklerGel's solve does: the pixels still pressed then get the attributes
+/// rasterizeIndentation writes, bit for bit, and those set to 0 are skipped.
+void rasterizeDepth(const TactileGrid& grid, const TactileContactInput& input, double gel_thickness_mm,
+                    std::vector<float>& depth_mm, PixelBox& box, double lift_mm, bool want_slopes,
+                    RasterScratch& scratch);
+void interpolateWinnersAttributes(const TactileGrid& grid, const std::vector<float>& depth_mm, const PixelBox& box,
+                                  const RasterScratch& scratch, std::vector<float>& shear_x_mm,
+                                  std::vector<float>& shear_y_mm, PenetrationSlopes* slopes);
 
 /// The widest blur gaussianBlur takes: its kernel reaches 3 sigma, at most 31 px each side.
 constexpr double kMaxBlurSigmaPx = 10.0;

@@ -257,35 +257,25 @@ bool setUpTriangle(const TactileGrid& grid, const TactileContactInput& in, const
 
 }  // namespace
 
-void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& in, double gel_thickness_mm,
-                          std::vector<float>& depth_mm, std::vector<float>& shear_x_mm, std::vector<float>& shear_y_mm,
-                          PixelBox& box, double lift_mm, PenetrationSlopes* slopes, RasterScratch* scratch) {
+void rasterizeDepth(const TactileGrid& grid, const TactileContactInput& in, double gel_thickness_mm,
+                    std::vector<float>& depth_mm, PixelBox& box, double lift_mm, bool want_slopes,
+                    RasterScratch& s) {
   const int W = grid.width_px, H = grid.height_px;
-  const bool with_shear = !in.shear_G_mm.empty();
-  const bool with_slopes = slopes != nullptr && !in.normals_G.empty();
-  TWIN_DEMAND(!with_shear || in.shear_G_mm.size() == in.vertices_G_mm.size(),
+  TWIN_DEMAND(in.shear_G_mm.empty() || in.shear_G_mm.size() == in.vertices_G_mm.size(),
               "shear_G_mm must have one entry per vertex (or none)");
   TWIN_DEMAND(in.normals_G.empty() || in.normals_G.size() == in.vertices_G_mm.size(),
               "normals_G must have one entry per vertex (or none)");
-  if (with_slopes && static_cast<int>(slopes->x.size()) != W * H) {
-    slopes->x.assign(W * H, 0.f);
-    slopes->y.assign(W * H, 0.f);
-  }
+  s.with_shear = !in.shear_G_mm.empty();
+  s.with_slopes = want_slopes && !in.normals_G.empty();
   if (static_cast<int>(depth_mm.size()) != W * H) {
     depth_mm.assign(W * H, 0.f);
     box = PixelBox{};
-  }
-  if (with_shear && static_cast<int>(shear_x_mm.size()) != W * H) {
-    shear_x_mm.assign(W * H, 0.f);
-    shear_y_mm.assign(W * H, 0.f);
   }
   for (int v = box.v0; v <= box.v1; ++v)
     std::fill(depth_mm.begin() + v * W + box.u0, depth_mm.begin() + v * W + box.u1 + 1, 0.f);
   box = PixelBox{};
 
-  const bool attributes = with_shear || with_slopes;
-  RasterScratch local;
-  RasterScratch& s = scratch != nullptr ? *scratch : local;
+  const bool attributes = s.with_shear || s.with_slopes;
   // Read only where a pixel was pressed in this call, so never cleared.
   if (attributes && static_cast<int>(s.winner.size()) != W * H) s.winner.assign(W * H, 0);
   s.triangles.clear();
@@ -295,7 +285,7 @@ void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& in
     TWIN_DEMAND(t.minCoeff() >= 0 && t.maxCoeff() < nv, "triangle index out of range");
     RasterTriangle tri;
     int u0, u1, v0, v1;
-    if (!setUpTriangle(grid, in, t, lift, with_shear, with_slopes, tri, u0, u1, v0, v1)) continue;
+    if (!setUpTriangle(grid, in, t, lift, s.with_shear, s.with_slopes, tri, u0, u1, v0, v1)) continue;
     if (!attributes) {
       depthTriangleOnly(tri, u0, u1, v0, v1, cap, W, depth_mm.data(), box);
       continue;
@@ -304,10 +294,34 @@ void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& in
     s.triangles.push_back(tri);
     depthTriangleAndWinner(tri, index, u0, u1, v0, v1, cap, W, depth_mm.data(), s.winner.data(), box);
   }
-  if (!attributes || box.empty()) return;
-  const AttributePlanes out{with_shear ? shear_x_mm.data() : nullptr, with_shear ? shear_y_mm.data() : nullptr,
+}
+
+void interpolateWinnersAttributes(const TactileGrid& grid, const std::vector<float>& depth_mm, const PixelBox& box,
+                                  const RasterScratch& s, std::vector<float>& shear_x_mm,
+                                  std::vector<float>& shear_y_mm, PenetrationSlopes* slopes) {
+  const int W = grid.width_px, H = grid.height_px;
+  const bool with_slopes = s.with_slopes && slopes != nullptr;
+  if (with_slopes && static_cast<int>(slopes->x.size()) != W * H) {
+    slopes->x.assign(W * H, 0.f);
+    slopes->y.assign(W * H, 0.f);
+  }
+  if (s.with_shear && static_cast<int>(shear_x_mm.size()) != W * H) {
+    shear_x_mm.assign(W * H, 0.f);
+    shear_y_mm.assign(W * H, 0.f);
+  }
+  if (!(s.with_shear || with_slopes) || box.empty()) return;
+  const AttributePlanes out{s.with_shear ? shear_x_mm.data() : nullptr, s.with_shear ? shear_y_mm.data() : nullptr,
                             with_slopes ? slopes->x.data() : nullptr, with_slopes ? slopes->y.data() : nullptr};
   winnersAttributes(depth_mm.data(), s.winner.data(), s.triangles.data(), box, W, out);
+}
+
+void rasterizeIndentation(const TactileGrid& grid, const TactileContactInput& in, double gel_thickness_mm,
+                          std::vector<float>& depth_mm, std::vector<float>& shear_x_mm, std::vector<float>& shear_y_mm,
+                          PixelBox& box, double lift_mm, PenetrationSlopes* slopes, RasterScratch* scratch) {
+  RasterScratch local;
+  RasterScratch& s = scratch != nullptr ? *scratch : local;
+  rasterizeDepth(grid, in, gel_thickness_mm, depth_mm, box, lift_mm, slopes != nullptr, s);
+  interpolateWinnersAttributes(grid, depth_mm, box, s, shear_x_mm, shear_y_mm, slopes);
 }
 
 }  // namespace twin

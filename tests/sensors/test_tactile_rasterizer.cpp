@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "sensors/tactile_heightmap.h"
+#include "sensors/winkler_gel.h"
 
 using namespace twin;
 
@@ -173,3 +174,35 @@ void expectDefinitionsBits(int width_px, int height_px) {
 TEST(TactileRasterizer, SpanRowsGiveTheDefinitionsBitsOnRandomOverlappingTriangles) { expectDefinitionsBits(96, 72); }
 
 TEST(TactileRasterizer, RowsEndingInAPartialBlockGiveTheDefinitionsBitsToo) { expectDefinitionsBits(93, 70); }
+
+// The two passes with the thin layer's load solve between them (as the pad runs them under a
+// load): the pixels the solve keeps pressed get the one-call rasteriser's shear and slopes, bit for
+// bit, and the solve leaves fewer pixels pressed than were within reach, so some are skipped.
+TEST(TactileRasterizer, AttributesAfterTheLoadSolveAreTheOneCallAttributesWhereStillPressed) {
+  TactileGrid g;
+  g.width_px = 93;
+  g.height_px = 70;
+  g.mm_per_px = 0.0625;
+  RasterScratch scratch;
+  for (std::uint64_t seed : {4u, 5u}) {
+    const TactileContactInput in = randomMesh(g, 120, 0x9e3779b97f4a7c15ULL * seed);
+    const double cap = 2.0, reach = 1.0;
+    Raster one;
+    rasterizeIndentation(g, in, cap, one.depth, one.shear_x, one.shear_y, one.box, reach, &one.slopes);
+    Raster two;
+    rasterizeDepth(g, in, cap, two.depth, two.box, reach, true, scratch);
+    ASSERT_EQ(depthDiffs(one, two.depth), 0) << "seed " << seed;
+    const auto within_reach = std::count_if(two.depth.begin(), two.depth.end(), [](float d) { return d > 0; });
+    carryLoadOnWinklerGel(two.depth, g.width_px, two.box, reach, cap, 0.05, 0.05, g.mm_per_px * g.mm_per_px);
+    interpolateWinnersAttributes(g, two.depth, two.box, scratch, two.shear_x, two.shear_y, &two.slopes);
+    Raster pressed = one;  // the one-call planes, compared where the solve kept the gel pressed
+    pressed.depth = two.depth;
+    const auto still = std::count_if(two.depth.begin(), two.depth.end(), [](float d) { return d > 0; });
+    EXPECT_GT(still, 100) << "seed " << seed;
+    EXPECT_LT(still, within_reach) << "seed " << seed;
+    EXPECT_EQ(pressedDiffs(pressed, one.shear_x, two.shear_x), 0) << "seed " << seed;
+    EXPECT_EQ(pressedDiffs(pressed, one.shear_y, two.shear_y), 0) << "seed " << seed;
+    EXPECT_EQ(pressedDiffs(pressed, one.slopes.x, two.slopes.x), 0) << "seed " << seed;
+    EXPECT_EQ(pressedDiffs(pressed, one.slopes.y, two.slopes.y), 0) << "seed " << seed;
+  }
+}
