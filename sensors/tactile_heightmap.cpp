@@ -12,10 +12,11 @@ namespace {
 // dst[t] = sum_j k[j] src_j[t] over j = 0 .. taps - 1, added in that order for each t (the value a
 // zeroed row gets from one tap after another: the taps are products of non-negative values, never
 // -0), with src_j = rows[j]. A block of outputs at a time stays in registers through all the taps
-// (four independent vectors, so the additions do not wait on each other), and a row is done in whole
-// blocks: t runs up to n rounded up to a block, so the caller gives that much room to read and
-// write (what lies past n is computed and not used). Blocks are 32 outputs (four vectors of eight),
-// or 64 (four of sixteen) on a CPU with AVX-512: the same sums, so the same bits.
+// (four independent vectors, so the additions do not wait on each other); the row's rest, less than
+// a block, one vector at a time. t runs up to n rounded up to a vector, so the caller gives room to
+// read and write up to n rounded up to a block (what lies past n is computed and not used). Blocks
+// are 32 outputs (four vectors of eight), or 64 (four of sixteen) on a CPU with AVX-512: the same
+// sums, so the same bits.
 constexpr int kMaxConvolveBlock = 64;
 int roundUpTo(int n, int block) { return (n + block - 1) / block * block; }
 
@@ -28,8 +29,9 @@ using Float16 = float __attribute__((vector_size(64), aligned(4), __may_alias__)
 template <typename V>
 __attribute__((always_inline)) inline void convolveBlocks(const float* const* rows, const float* k, int taps, int n,
                                                           float* __restrict dst) {
-  constexpr int kBlock = 4 * static_cast<int>(sizeof(V) / sizeof(float));
-  for (int t = 0; t < n; t += kBlock) {
+  constexpr int kLanes = static_cast<int>(sizeof(V) / sizeof(float)), kBlock = 4 * kLanes;
+  int t = 0;
+  for (; t + kBlock <= n; t += kBlock) {
     const V* r0 = reinterpret_cast<const V*>(rows[0] + t);
     V a0 = k[0] * r0[0], a1 = k[0] * r0[1], a2 = k[0] * r0[2], a3 = k[0] * r0[3];
     for (int j = 1; j < taps; ++j) {
@@ -45,6 +47,11 @@ __attribute__((always_inline)) inline void convolveBlocks(const float* const* ro
     out[1] = a1;
     out[2] = a2;
     out[3] = a3;
+  }
+  for (; t < n; t += kLanes) {
+    V a = k[0] * *reinterpret_cast<const V*>(rows[0] + t);
+    for (int j = 1; j < taps; ++j) a += k[j] * *reinterpret_cast<const V*>(rows[j] + t);
+    *reinterpret_cast<V*>(dst + t) = a;
   }
 }
 
@@ -75,13 +82,11 @@ PixelBox gaussianBlur(std::vector<float>& img, int W, int H, double sigma_px, co
                       std::vector<float>& scratch, bool allow_avx512) {
   if (sigma_px <= 0 || roi.empty()) return roi;
 #if TWIN_AVX2_INTRINSICS
-  const bool wide = allow_avx512 && cpuHasX86_64V4();
-  const auto convolveRows = wide ? convolveRows16 : convolveRows8;
+  const auto convolveRows = allow_avx512 && cpuHasX86_64V4() ? convolveRows16 : convolveRows8;
 #else
-  const bool wide = (static_cast<void>(allow_avx512), false);
+  static_cast<void>(allow_avx512);
   const auto convolveRows = convolveRows8;
 #endif
-  const int block = wide ? 64 : 32;
   TWIN_DEMAND(sigma_px <= kMaxBlurSigmaPx, "blur sigma above " + std::to_string(kMaxBlurSigmaPx) + " px");
   float k[64];
   const int rr = std::max(1, static_cast<int>(std::ceil(3.0 * sigma_px)));  // <= 30
@@ -92,10 +97,10 @@ PixelBox gaussianBlur(std::vector<float>& img, int W, int H, double sigma_px, co
   // The input support is `out` grown once more: values outside `out` are read (they are the
   // image's own content), so a blur of a sub-rectangle equals the full-image blur inside it.
   const PixelBox src = out.grown(rr, W, H);
-  // scratch: the horizontal pass's output (W x H, with room for whole blocks (convolveRows) past
+  // scratch: the horizontal pass's output (W x H, with room for a block (convolveRows) past
   // the last row), then one padded source row and one output row. Zeros at first, so that what is
   // computed past a segment's end, and not used, is finite.
-  const int n_out = out.u1 - out.u0 + 1, n_blocks = roundUpTo(n_out, block), taps = 2 * rr + 1;
+  const int n_out = out.u1 - out.u0 + 1, taps = 2 * rr + 1;
   const std::size_t plane = static_cast<std::size_t>(W) * H + kMaxConvolveBlock;
   const std::size_t pad_room = static_cast<std::size_t>(roundUpTo(W, kMaxConvolveBlock)) + 2 * 31;
   if (scratch.size() < plane + 2 * pad_room) scratch.assign(plane + 2 * pad_room, 0.f);
@@ -114,12 +119,12 @@ PixelBox gaussianBlur(std::vector<float>& img, int W, int H, double sigma_px, co
     std::fill(pad + t_in1, pad + n_src, row[W - 1]);
     // Written past the segment's end too, into columns of this row (or the room past the last)
     // that the vertical pass computes with and then drops.
-    convolveRows(rows, k, taps, n_blocks, scratch.data() + v * W + out.u0);
+    convolveRows(rows, k, taps, n_out, scratch.data() + v * W + out.u0);
   }
   // Vertical pass, row by row: tap j reads scratch row v - rr + j (rows clamped to src).
   for (int v = out.v0; v <= out.v1; ++v) {
     for (int j = 0; j < taps; ++j) rows[j] = scratch.data() + std::clamp(v - rr + j, src.v0, src.v1) * W + out.u0;
-    convolveRows(rows, k, taps, n_blocks, row_out);
+    convolveRows(rows, k, taps, n_out, row_out);
     std::copy_n(row_out, n_out, img.data() + v * W + out.u0);
   }
   return out;
