@@ -117,7 +117,7 @@ __attribute__((target("arch=x86-64-v4"))) void noisyBlocksAvx512(const float* cl
 }  // namespace
 
 void quantiseWithNoise(const float* clean, std::uint8_t* out, int count, float sigma, std::uint64_t seed,
-                       NoiseVectorPath path) {
+                       VectorPath path) {
   if (!(sigma > 0)) {
     for (int j = 0; j < count; ++j) out[j] = quantise(clean[j]);
     return;
@@ -127,13 +127,13 @@ void quantiseWithNoise(const float* clean, std::uint8_t* out, int count, float s
   const float scale = sigma * kInvStd, offset = -kMean * scale + 0.5f;
   const int whole = count / kLanes * kLanes;
 #if TWIN_AVX2_INTRINSICS
-  const bool avx2 = path != NoiseVectorPath::kPortable && cpuHasAvx2();
+  const bool avx2 = path != VectorPath::kPortable && cpuHasAvx2();
 #else
   const bool avx2 = (static_cast<void>(path), false);
 #endif
   if (avx2) {
 #if TWIN_AVX2_INTRINSICS
-    if (path == NoiseVectorPath::kWidest && cpuHasX86_64V4())
+    if (path == VectorPath::kWidest && cpuHasX86_64V4())
       noisyBlocksAvx512(clean, out, whole, scale, offset, lane);
     else
       noisyBlocksAvx2(clean, out, whole, scale, offset, lane);

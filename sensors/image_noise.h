@@ -9,15 +9,14 @@
 // the lanes in vector registers. Deterministic: the same seed gives the same image on any machine.
 #include <cstdint>
 
+#include "sensors/vector_path.h"
+
 namespace twin {
 
-/// Which vector code runs the 16 lanes: the widest this CPU has (AVX-512, else AVX2), AVX2 at most,
-/// or none (the portable loop, the reference the others are tested against). All give the same bytes.
-enum class NoiseVectorPath { kWidest, kAvx2AtMost, kPortable };
-
 /// out[j] = clamp(round(clean[j] + sigma * n_j), 0, 255) for j < count, n_j unit-variance noise
-/// drawn from `seed`; sigma <= 0 quantises without noise.
+/// drawn from `seed`; sigma <= 0 quantises without noise. `path`: which code runs the 16 lanes (the
+/// portable loop is the reference the vector paths are tested against); all give the same bytes.
 void quantiseWithNoise(const float* clean, std::uint8_t* out, int count, float sigma, std::uint64_t seed,
-                       NoiseVectorPath path = NoiseVectorPath::kWidest);
+                       VectorPath path = VectorPath::kWidest);
 
 }  // namespace twin

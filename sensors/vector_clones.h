@@ -36,3 +36,4 @@ inline bool cpuHasAvx2() { return false; }
 inline bool cpuHasX86_64V4() { return false; }
 }  // namespace twin
 #endif
+

@@ -54,6 +54,26 @@ __attribute__((target("avx2"))) void lanesAvx2(const float* p, int whole, double
   _mm256_storeu_pd(k, k_lo);
   _mm256_storeu_pd(k + 4, k_hi);
 }
+
+// The same lanes in one AVX-512 register: the same operations in the same order. (GCC 12's AVX-512
+// headers trip its own -Wmaybe-uninitialized, GCC bug 105593: silenced for this function.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+__attribute__((target("arch=x86-64-v4"))) void lanesAvx512(const float* p, int whole, double c, double s[kLanes],
+                                                           double k[kLanes]) {
+  const __m512d cv = _mm512_set1_pd(c), zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
+  __m512d sv = _mm512_loadu_pd(s), kv = _mm512_loadu_pd(k);
+  for (int i = 0; i < whole; i += kLanes) {
+    const __m512d pv = _mm512_cvtps_pd(_mm256_loadu_ps(p + i));
+    const __m512d x = _mm512_sub_pd(pv, cv);
+    const __mmask8 above = _mm512_cmp_pd_mask(pv, zero, _CMP_GT_OQ) & _mm512_cmp_pd_mask(x, zero, _CMP_GT_OQ);
+    sv = _mm512_add_pd(sv, _mm512_maskz_mov_pd(above, x));  // x or +0, as the portable select
+    kv = _mm512_add_pd(kv, _mm512_maskz_mov_pd(above, one));
+  }
+  _mm512_storeu_pd(s, sv);
+  _mm512_storeu_pd(k, kv);
+}
+#pragma GCC diagnostic pop
 #endif
 
 // The gel depth of one row's values p = reach - g at level c: p - c, capped, where positive.
@@ -67,19 +87,22 @@ void pressRow(float* __restrict x, int n, float c, float cap) {
 
 }  // namespace
 
-LevelSums sumsAboveLevel(const float* image, int W, const PixelBox& box, double c, bool allow_avx2) {
+LevelSums sumsAboveLevel(const float* image, int W, const PixelBox& box, double c, VectorPath path) {
   double s[kLanes] = {}, k[kLanes] = {};
   if (box.empty()) return reduceLanes(s, k);
 #if TWIN_AVX2_INTRINSICS
-  const bool avx2 = allow_avx2 && cpuHasAvx2();
+  const bool avx2 = path != VectorPath::kPortable && cpuHasAvx2();
+  const bool avx512 = path == VectorPath::kWidest && cpuHasX86_64V4();
 #else
-  const bool avx2 = (static_cast<void>(allow_avx2), false);
+  const bool avx2 = (static_cast<void>(path), false);
 #endif
   const int n = box.u1 - box.u0 + 1, whole = n - n % kLanes;
   for (int v = box.v0; v <= box.v1; ++v) {
     const float* p = image + static_cast<std::ptrdiff_t>(v) * W + box.u0;
 #if TWIN_AVX2_INTRINSICS
-    if (avx2)
+    if (avx512)
+      lanesAvx512(p, whole, c, s, k);
+    else if (avx2)
       lanesAvx2(p, whole, c, s, k);
     else
 #endif

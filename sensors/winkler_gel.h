@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sensors/tactile_heightmap.h"
+#include "sensors/vector_path.h"
 
 namespace twin {
 
@@ -25,12 +26,12 @@ double carryLoadOnWinklerGel(std::vector<float>& lifted_mm, int W, PixelBox& box
 
 /// Newton's sums of the solve: over the pixels p of `box` (image width W) within reach (p > 0) and
 /// above the level (p > c; c < 0 when the load is beyond reach), the sum of p - c (in double) and
-/// their count. The same bits with and without AVX2 (allow_avx2 = false
-/// forces the portable path, for the test that says so).
+/// their count. The same bits on every VectorPath (a cap on it is for the test that says so).
 struct LevelSums {
   double sum = 0;
   int count = 0;
 };
-LevelSums sumsAboveLevel(const float* image, int W, const PixelBox& box, double c, bool allow_avx2 = true);
+LevelSums sumsAboveLevel(const float* image, int W, const PixelBox& box, double c,
+                         VectorPath path = VectorPath::kWidest);
 
 }  // namespace twin

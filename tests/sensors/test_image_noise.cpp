@@ -70,9 +70,9 @@ TEST(ImageNoise, VectorPathsGiveThePortablePathsBytes) {
   // The widest path is AVX-512 where the CPU has it, else AVX2 (then the same as the second).
   for (float sigma : {0.f, 0.7f, 3.f, 40.f}) {
     std::vector<std::uint8_t> widest(n), avx2(n), reference(n);
-    quantiseWithNoise(clean.data(), widest.data(), n, sigma, 99, NoiseVectorPath::kWidest);
-    quantiseWithNoise(clean.data(), avx2.data(), n, sigma, 99, NoiseVectorPath::kAvx2AtMost);
-    quantiseWithNoise(clean.data(), reference.data(), n, sigma, 99, NoiseVectorPath::kPortable);
+    quantiseWithNoise(clean.data(), widest.data(), n, sigma, 99, VectorPath::kWidest);
+    quantiseWithNoise(clean.data(), avx2.data(), n, sigma, 99, VectorPath::kAvx2AtMost);
+    quantiseWithNoise(clean.data(), reference.data(), n, sigma, 99, VectorPath::kPortable);
     EXPECT_EQ(widest, reference) << "sigma " << sigma;
     EXPECT_EQ(avx2, reference) << "sigma " << sigma;
   }

@@ -152,7 +152,7 @@ TEST(WinklerGel, ABroadFlatFacePressingMostOfTheFieldIsReadAsItsLoad) {
   }
 }
 
-TEST(WinklerGel, NewtonSumsAreTheSameBitsWithAndWithoutAvx2AndMatchAPlainSum) {
+TEST(WinklerGel, NewtonSumsAreTheSameBitsOnEveryVectorPathAndMatchAPlainSum) {
   // A box with a width that leaves a tail in every row, values on both sides of the level.
   const int W = 37, H = 9;
   std::vector<float> img(W * H);
@@ -161,16 +161,23 @@ TEST(WinklerGel, NewtonSumsAreTheSameBitsWithAndWithoutAvx2AndMatchAPlainSum) {
     x = x * 1664525u + 1013904223u;
     v = static_cast<float>(x >> 8) / static_cast<float>(1u << 24) - 0.25f;  // [-0.25, 0.75)
   }
+  // Out of reach is exactly 0 in a rasterised image, and a pixel can sit exactly at the level.
+  for (std::size_t i = 0; i < img.size(); i += 5) img[i] = 0.f;
+  for (std::size_t i = 2; i < img.size(); i += 11) img[i] = 0.37f;
   PixelBox box;
   box.u0 = 2;
   box.u1 = 32;  // 31 columns: 3 lanes of 8 and a tail of 7
   box.v0 = 1;
   box.v1 = 7;
-  for (double c : {-0.2, 0.0, 0.1, 0.37, 0.8}) {  // c < 0: a load beyond reach
-    const LevelSums fast = sumsAboveLevel(img.data(), W, box, c);
-    const LevelSums portable = sumsAboveLevel(img.data(), W, box, c, false);
+  for (double c : {-0.2, 0.0, 0.1, static_cast<double>(0.37f), 0.8}) {  // c < 0: a load beyond reach
+    // The widest path is AVX-512 where the CPU has it, else AVX2 (then the same as the second).
+    const LevelSums fast = sumsAboveLevel(img.data(), W, box, c, VectorPath::kWidest);
+    const LevelSums avx2 = sumsAboveLevel(img.data(), W, box, c, VectorPath::kAvx2AtMost);
+    const LevelSums portable = sumsAboveLevel(img.data(), W, box, c, VectorPath::kPortable);
     EXPECT_EQ(fast.count, portable.count);
+    EXPECT_EQ(avx2.count, portable.count);
     EXPECT_EQ(fast.sum, portable.sum) << "c = " << c;  // bit for bit
+    EXPECT_EQ(avx2.sum, portable.sum) << "c = " << c;
     double sum = 0;
     int count = 0;
     for (int v = box.v0; v <= box.v1; ++v)
