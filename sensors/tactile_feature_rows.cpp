@@ -91,4 +91,24 @@ void featureRow(const FeatureRowInput& in, const float ig[3], float dark, int bl
   blocksPortable(in, ig, dark, done, blocks, luma_ratio, block_diff, block_dark);
 }
 
+TWIN_VECTOR_CLONES
+void blockRatioSumsRow(const std::uint8_t* __restrict rgb0, const std::uint8_t* __restrict rgb1,
+                       const float* __restrict inv_bg0, const float* __restrict inv_bg1, const float ig[3], int b0,
+                       int b1, float* __restrict sums0, float* __restrict sums1, float* __restrict sums2) {
+  const float g0 = ig[0], g1 = ig[1], g2 = ig[2];
+  const auto ratio = [](const std::uint8_t* rgb, const float* inv, int j, float g) {
+    return static_cast<float>(rgb[j]) * g * inv[j];
+  };
+  const auto sum = [&](int j, int c, float g) {
+    return (ratio(rgb0, inv_bg0, j + c, g) + ratio(rgb0, inv_bg0, j + 3 + c, g)) +
+           (ratio(rgb1, inv_bg1, j + c, g) + ratio(rgb1, inv_bg1, j + 3 + c, g));
+  };
+  for (int b = b0; b < b1; ++b) {
+    const int j = 6 * b;  // the block's first pixel, channel 0
+    sums0[b - b0] = sum(j, 0, g0);
+    sums1[b - b0] = sum(j, 1, g1);
+    sums2[b - b0] = sum(j, 2, g2);
+  }
+}
+
 }  // namespace twin

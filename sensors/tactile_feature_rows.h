@@ -26,4 +26,11 @@ struct FeatureRowInput {
 void featureRow(const FeatureRowInput& in, const float ig[3], float dark, int blocks, float* luma_ratio,
                 float* block_diff, std::uint8_t* block_dark, bool allow_avx2 = true);
 
+/// The depth inversion's input for blocks b0 <= b < b1 of the block row made of image rows rgb0 and
+/// rgb1 (interleaved RGB bytes; inv_bg0 / inv_bg1: 1 / the background, interleaved too): per channel
+/// c, sums_c[b - b0] = (r(row 0, 2b) + r(row 0, 2b + 1)) + (r(row 1, 2b) + r(row 1, 2b + 1)) with
+/// r = (value * ig[c]) * inv_bg, the ratio of the pixel to the gain-scaled background.
+void blockRatioSumsRow(const std::uint8_t* rgb0, const std::uint8_t* rgb1, const float* inv_bg0, const float* inv_bg1,
+                       const float ig[3], int b0, int b1, float* sums0, float* sums1, float* sums2);
+
 }  // namespace twin

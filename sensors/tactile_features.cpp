@@ -187,21 +187,6 @@ void TactileFeatureExtractor::setReferenceFrame(const std::vector<std::uint8_t>&
   for (std::size_t m = 0; m < design.size(); ++m) rest_weight_[m] = trackMarker(design[m], rest_px_[m]);
 }
 
-Eigen::Vector3f TactileFeatureExtractor::blockRatioSums(const std::vector<std::uint8_t>& rgb, const float ig[3], int bx,
-                                                       int by) const {
-  const int W = grid_.width_px, u = kBlock * bx;
-  Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-  for (int v = kBlock * by; v < kBlock * (by + 1); ++v) {
-    const int j = 3 * (v * W + u);
-    for (int c = 0; c < 3; ++c) {
-      const float r0 = static_cast<float>(rgb[j + c]) * ig[c] * inv_bg_[j + c];
-      const float r1 = static_cast<float>(rgb[j + 3 + c]) * ig[c] * inv_bg_[j + 3 + c];
-      sum[c] += r0 + r1;
-    }
-  }
-  return sum;
-}
-
 void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag) {
   const int W = grid_.width_px, H = grid_.height_px;
   TWIN_DEMAND(static_cast<int>(msg.rgb.size()) == W * H * 3, "tactile image size");
@@ -257,8 +242,17 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
   lit_blocks_.clear();
   holes_.clear();
   for (auto& row : ratio_sums_) row.clear();
-  for (int by = 0; by < bh; ++by)
-    for (int bx = 0; bx < bw; ++bx) {
+  for (auto& row : row_ratio_sums_) row.resize(bw);
+  for (int by = 0; by < bh; ++by) {
+    const std::uint8_t* mask_row = &mask[by * bw];
+    int first = 0, last = bw - 1;  // the row's contact blocks lie in first .. last
+    while (first < bw && !mask_row[first]) ++first;
+    if (first == bw) continue;
+    while (!mask_row[last]) --last;
+    const std::size_t row0 = static_cast<std::size_t>(B * by) * W, row1 = row0 + W;
+    blockRatioSumsRow(&rgb[3 * row0], &rgb[3 * row1], &inv_bg_[3 * row0], &inv_bg_[3 * row1], ig, first, last + 1,
+                      row_ratio_sums_[0].data(), row_ratio_sums_[1].data(), row_ratio_sums_[2].data());
+    for (int bx = first; bx <= last; ++bx) {
       const int k = by * bw + bx;
       if (!mask[k]) continue;
       ++count;
@@ -270,9 +264,9 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
         continue;
       }
       lit_blocks_.push_back(k);
-      const Eigen::Vector3f sums = blockRatioSums(rgb, ig, bx, by);
-      for (int c = 0; c < 3; ++c) ratio_sums_[c].push_back(sums[c]);
+      for (int c = 0; c < 3; ++c) ratio_sums_[c].push_back(row_ratio_sums_[c][bx - first]);
     }
+  }
   const int n_lit = static_cast<int>(lit_blocks_.size());
   lit_depth_mm_.resize(static_cast<std::size_t>(n_lit));
   invertShading(ratio_sums_[0].data(), ratio_sums_[1].data(), ratio_sums_[2].data(), n_lit, inv, lit_depth_mm_.data());

@@ -86,8 +86,6 @@ class TactileFeatureExtractor {
   Eigen::Vector3d estimateGain(const std::vector<std::uint8_t>& rgb);
   /// gain_bg_ = gain_ x background, one plane per channel: what the frame is compared with.
   void setGainScaledBackground();
-  /// Block (bx, by)'s per-channel sums of value / (gain x background): the depth inversion's input.
-  Eigen::Vector3f blockRatioSums(const std::vector<std::uint8_t>& rgb, const float ig[3], int bx, int by) const;
   /// Dark-weighted centroid around `around`; returns the weight sum (0 = nothing found).
   /// luma_ratio_ = per-pixel luma / (gain-scaled background luma), of the frame being processed.
   void computeLumaRatio(const std::vector<std::uint8_t>& rgb, const Eigen::Vector3d& gain);
@@ -106,6 +104,7 @@ class TactileFeatureExtractor {
   std::vector<int> holes_, just_filled_, lit_blocks_;  // lit: contact blocks with photometric data
   std::vector<float> ratio_sums_[3], lit_depth_mm_, lit_depth_padded_;
   std::vector<double> block_means_;  // one row's 3 x 3 means (extract's noise-robust maximum)
+  std::vector<float> row_ratio_sums_[3];  // one block row's ratio sums (blockRatioSumsRow)
   std::vector<std::uint8_t> lit_padded_;
   std::vector<std::uint8_t> valid_, dark_, filled_;
   BlockMaskScratch mask_scratch_;

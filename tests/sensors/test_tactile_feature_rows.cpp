@@ -91,3 +91,34 @@ TEST(TactileFeatureRows, DefinitionFollowsItsFormulas) {
     EXPECT_EQ(dark[b], is_dark ? 1 : 0) << "block " << b;
   }
 }
+
+// blockRatioSumsRow (vectorised) against its formula evaluated one block at a time, bit for bit,
+// over a span that starts and ends inside the row.
+TEST(TactileFeatureRows, BlockRatioSumsFollowTheirFormulaBitForBit) {
+  const int pixels = 2 * 75;
+  std::uint32_t x = 99;
+  auto next = [&x] { return x = x * 1664525u + 1013904223u; };
+  std::vector<std::uint8_t> rgb0(3 * pixels), rgb1(3 * pixels);
+  std::vector<float> inv0(3 * pixels), inv1(3 * pixels);
+  for (int j = 0; j < 3 * pixels; ++j) {
+    rgb0[j] = static_cast<std::uint8_t>(next() >> 24);
+    rgb1[j] = static_cast<std::uint8_t>(next() >> 24);
+    inv0[j] = 1.f / (20.f + static_cast<float>(next() >> 24));
+    inv1[j] = 1.f / (20.f + static_cast<float>(next() >> 24));
+  }
+  const float ig[3] = {1.f / 1.07f, 1.f / 0.93f, 1.f / 1.21f};
+  const int b0 = 3, b1 = 71;
+  std::vector<float> sums[3];
+  for (auto& s : sums) s.assign(b1 - b0, -1.f);
+  blockRatioSumsRow(rgb0.data(), rgb1.data(), inv0.data(), inv1.data(), ig, b0, b1, sums[0].data(), sums[1].data(),
+                    sums[2].data());
+  for (int b = b0; b < b1; ++b)
+    for (int c = 0; c < 3; ++c) {
+      const auto r = [&](const std::vector<std::uint8_t>& rgb, const std::vector<float>& inv, int u) {
+        return static_cast<float>(rgb[3 * u + c]) * ig[c] * inv[3 * u + c];
+      };
+      const float want =
+          (r(rgb0, inv0, 2 * b) + r(rgb0, inv0, 2 * b + 1)) + (r(rgb1, inv1, 2 * b) + r(rgb1, inv1, 2 * b + 1));
+      ASSERT_EQ(sums[c][b - b0], want) << "block " << b << ", channel " << c;
+    }
+}
