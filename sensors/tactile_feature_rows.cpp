@@ -111,4 +111,19 @@ void blockRatioSumsRow(const std::uint8_t* __restrict rgb0, const std::uint8_t* 
   }
 }
 
+TWIN_VECTOR_CLONES
+void blockMeansRow(const float* __restrict depth, const std::uint8_t* __restrict lit, int pw, int bw,
+                   const std::uint8_t* __restrict mask, double* __restrict mean) {
+  for (int bx = 0; bx < bw; ++bx) {
+    double sum = 0;
+    int n = 0;
+    for (int dy = 0; dy <= 2; ++dy)
+      for (int dx = 0; dx <= 2; ++dx) {
+        sum += depth[dy * pw + bx + dx];
+        n += lit[dy * pw + bx + dx];
+      }
+    mean[bx] = (mask[bx] != 0) & (n >= 5) ? sum / n : 0.0;
+  }
+}
+
 }  // namespace twin

@@ -1,9 +1,10 @@
 #pragma once
-// The per-pixel part of the tactile feature pass (tactile_features.h), one image row at a time:
-// every pad frame runs it over all 76,800 pixels, in contact or not. An AVX2 path takes 8 pixels
-// (4 blocks) per step from the interleaved RGB bytes; the portable path is the definition, and
-// both give the same bits (the same single operations in the same order, no fused multiply-add;
-// tests/sensors/test_tactile_feature_rows.cpp).
+// The row kernels of the tactile feature pass (tactile_features.h). featureRow is its per-pixel
+// part, one image row at a time: every pad frame runs it over all 76,800 pixels, in contact or not.
+// An AVX2 path takes 8 pixels (4 blocks) per step from the interleaved RGB bytes; the portable path
+// is the definition, and both give the same bits (the same single operations in the same order, no
+// fused multiply-add; tests/sensors/test_tactile_feature_rows.cpp). The block-row kernels below it
+// are written for the vectoriser, one block per lane.
 #include <cstdint>
 
 namespace twin {
@@ -32,5 +33,11 @@ void featureRow(const FeatureRowInput& in, const float ig[3], float dark, int bl
 /// r = (value * ig[c]) * inv_bg, the ratio of the pixel to the gain-scaled background.
 void blockRatioSumsRow(const std::uint8_t* rgb0, const std::uint8_t* rgb1, const float* inv_bg0, const float* inv_bg1,
                        const float ig[3], int b0, int b1, float* sums0, float* sums1, float* sums2);
+
+/// The 3 x 3 block mean of the blocks with photometric depth around each block bx < bw of one block
+/// row, for the contact blocks (mask[bx] != 0) with at least 5 of them, else 0: `depth` and `lit`
+/// are a zero-bordered copy's rows by .. by + 2 (one-block border, 0 where there is no depth), row
+/// pitch pw. Each sum in the same order as a block taken alone (rows, then columns).
+void blockMeansRow(const float* depth, const std::uint8_t* lit, int pw, int bw, const std::uint8_t* mask, double* mean);
 
 }  // namespace twin

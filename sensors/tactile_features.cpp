@@ -46,25 +46,6 @@ void invertShading(const float* __restrict s0, const float* __restrict s1, const
     depth_mm[i] = static_cast<float>(std::max(0.0, d + p.offset_mm));
   }
 }
-// The 3 x 3 block mean of the blocks with photometric depth around each block bx < bw of one row,
-// for the contact blocks (mask) with at least 5 of them, else 0: `depth` and `lit` are the padded
-// copies' rows by .. by + 2 (one-block border, 0 where no depth), row pitch pw. One block per lane,
-// each sum added in the same order as a block taken alone (rows, then columns).
-TWIN_VECTOR_CLONES
-void blockMeansRow(const float* __restrict depth, const std::uint8_t* __restrict lit, int pw, int bw,
-                   const std::uint8_t* __restrict mask, double* __restrict mean) {
-  for (int bx = 0; bx < bw; ++bx) {
-    double sum = 0;
-    int n = 0;
-    for (int dy = 0; dy <= 2; ++dy)
-      for (int dx = 0; dx <= 2; ++dx) {
-        sum += depth[dy * pw + bx + dx];
-        n += lit[dy * pw + bx + dx];
-      }
-    mean[bx] = (mask[bx] != 0) & (n >= 5) ? sum / n : 0.0;
-  }
-}
-
 // max(m, x_0 .. x_{n-1}) for finite x >= 0: four running maxima, which give the same value as one
 // (the maximum of a set does not depend on the order it is taken in).
 double maxOf(const double* x, int n, double m) {
