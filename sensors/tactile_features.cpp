@@ -46,6 +46,7 @@ void invertShading(const float* __restrict s0, const float* __restrict s1, const
     depth_mm[i] = static_cast<float>(std::max(0.0, d + p.offset_mm));
   }
 }
+
 // max(m, x_0 .. x_{n-1}) for finite x >= 0: four running maxima, which give the same value as one
 // (the maximum of a set does not depend on the order it is taken in).
 double maxOf(const double* x, int n, double m) {
@@ -60,6 +61,7 @@ double maxOf(const double* x, int n, double m) {
   for (; i < n; ++i) m0 = std::max(m0, x[i]);
   return std::max(std::max(m0, m1), std::max(m2, m3));
 }
+
 }  // namespace
 
 double calibrateNormalForce(const std::vector<NormalForceSample>& samples) {
