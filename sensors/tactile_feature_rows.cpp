@@ -78,15 +78,15 @@ __attribute__((target("avx2"))) void blocksAvx2(const FeatureRowInput& in, const
 }  // namespace
 
 void featureRow(const FeatureRowInput& in, const float ig[3], float dark, int blocks, float* luma_ratio,
-                float* block_diff, std::uint8_t* block_dark, bool allow_avx2) {
+                float* block_diff, std::uint8_t* block_dark, VectorPath path) {
   int done = 0;
 #if TWIN_AVX2_INTRINSICS
-  if (allow_avx2 && cpuHasAvx2()) {
+  if (path != VectorPath::kPortable && cpuHasAvx2()) {
     done = blocks - blocks % 4;
     blocksAvx2(in, ig, dark, done, luma_ratio, block_diff, block_dark);
   }
 #else
-  static_cast<void>(allow_avx2);
+  static_cast<void>(path);
 #endif
   blocksPortable(in, ig, dark, done, blocks, luma_ratio, block_diff, block_dark);
 }

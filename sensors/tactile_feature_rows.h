@@ -7,6 +7,8 @@
 // are written for the vectoriser, one block per lane.
 #include <cstdint>
 
+#include "sensors/vector_path.h"
+
 namespace twin {
 
 /// One row's inputs: its interleaved RGB bytes, the gain-scaled background as one plane per
@@ -23,9 +25,9 @@ struct FeatureRowInput {
 ///   |v_b - g_b| against the gain-scaled background, in the camera's DN (so the contact threshold
 ///   stays a fixed multiple of the camera noise when the LEDs dim), and block_dark[b] |= 1 where
 ///   one of its pixels' luma ratio is below `dark`.
-/// allow_avx2 = false forces the portable path.
+/// Paths: AVX2 (unless kPortable, on a CPU with AVX2) or portable.
 void featureRow(const FeatureRowInput& in, const float ig[3], float dark, int blocks, float* luma_ratio,
-                float* block_diff, std::uint8_t* block_dark, bool allow_avx2 = true);
+                float* block_diff, std::uint8_t* block_dark, VectorPath path = VectorPath::kWidest);
 
 /// The depth inversion's input for blocks b0 <= b < b1 of the block row made of image rows rgb0 and
 /// rgb1 (interleaved RGB bytes; inv_bg0 / inv_bg1: 1 / the background, interleaved too): per channel

@@ -79,12 +79,12 @@ PixelBox PixelBox::grown(int r, int width_px, int height_px) const {
 }
 
 PixelBox gaussianBlur(std::vector<float>& img, int W, int H, double sigma_px, const PixelBox& roi,
-                      std::vector<float>& scratch, bool allow_avx512) {
+                      std::vector<float>& scratch, VectorPath path) {
   if (sigma_px <= 0 || roi.empty()) return roi;
 #if TWIN_AVX2_INTRINSICS
-  const auto convolveRows = allow_avx512 && cpuHasX86_64V4() ? convolveRows16 : convolveRows8;
+  const auto convolveRows = path == VectorPath::kWidest && cpuHasX86_64V4() ? convolveRows16 : convolveRows8;
 #else
-  static_cast<void>(allow_avx512);
+  static_cast<void>(path);
   const auto convolveRows = convolveRows8;
 #endif
   TWIN_DEMAND(sigma_px <= kMaxBlurSigmaPx, "blur sigma above " + std::to_string(kMaxBlurSigmaPx) + " px");

@@ -11,6 +11,8 @@
 #include <functional>
 #include <vector>
 
+#include "sensors/vector_path.h"
+
 namespace twin {
 
 /// Pixel grid of the sensing field. Pixel centre (u, v) sits at x = (u + 0.5 - W/2) * s,
@@ -135,10 +137,11 @@ constexpr double kMaxBlurSigmaPx = 10.0;
 /// Separable Gaussian blur of a single-channel image in place, restricted to `roi` grown by the
 /// kernel radius (3 sigma); pixels outside that are untouched. sigma_px <= 0 does nothing;
 /// sigma_px above kMaxBlurSigmaPx is an InvariantError (a cut kernel would no longer be a Gaussian).
-/// Returns the grown region. scratch is resized as needed (no allocation once warm). The same bits
-/// with and without AVX-512 (allow_avx512 = false forces the 8-lane path, for the test that says so).
+/// Returns the grown region. scratch is resized as needed (no allocation once warm). Paths: 16 lanes
+/// (kWidest on a CPU with AVX-512) or 8 (otherwise; compiled as vector_clones.h's clones, which pick
+/// their own instructions), with the same bits.
 PixelBox gaussianBlur(std::vector<float>& img, int width_px, int height_px, double sigma_px, const PixelBox& roi,
-                      std::vector<float>& scratch, bool allow_avx512 = true);
+                      std::vector<float>& scratch, VectorPath path = VectorPath::kWidest);
 
 /// A triangulated height field z = z_of_xy(x, y) (mm, in G) over [x0, x1] x [y0, y1] with nx x ny
 /// vertices: test indenters and calibration presses (sphere caps, flat punches).

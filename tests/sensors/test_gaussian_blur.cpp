@@ -1,5 +1,6 @@
-// The gel's spreading blur (gaussianBlur, sensors/tactile_heightmap.h) computes rows in whole
-// blocks of 32 outputs (64 with AVX-512), writing past a segment's end into room it then drops.
+// The gel's spreading blur (gaussianBlur, sensors/tactile_heightmap.h) computes rows in blocks of
+// 32 outputs (64 with AVX-512) and the rest a vector at a time, writing past a segment's end into
+// room it then drops.
 // Against the plain definition (separable, edges repeated, the same taps added in the same order),
 // bit for bit, on images narrower than a block and wider, sub-rectangles at the edges and inside,
 // and several sigmas, by the 8-lane path and by the 16-lane one (the same 8-lane path again on a
@@ -48,7 +49,7 @@ TEST(GaussianBlur, EqualsThePlainSeparableDefinitionBitForBit) {
   Rng rng(3);
   std::vector<float> scratch;  // shared across sizes, as the pads share theirs across frames
   int cases = 0;
-  for (const bool allow_avx512 : {true, false})
+  for (const VectorPath path : {VectorPath::kWidest, VectorPath::kAvx2AtMost})
     for (const int W : {8, 31, 33, 70, 130, 320})
       for (const int H : {8, 45})
         for (const double sigma : {0.4, 2.37, 6.0}) {
@@ -57,7 +58,7 @@ TEST(GaussianBlur, EqualsThePlainSeparableDefinitionBitForBit) {
             std::vector<float> img(static_cast<std::size_t>(W) * H);
             for (float& x : img) x = static_cast<float>(rng.uniform(0.0, 2.0));
             const std::vector<float> before = img;
-            const PixelBox out = gaussianBlur(img, W, H, sigma, roi, scratch, allow_avx512);
+            const PixelBox out = gaussianBlur(img, W, H, sigma, roi, scratch, path);
             const int r = std::min(31, std::max(1, static_cast<int>(std::ceil(3.0 * sigma))));
             const PixelBox expected_out = roi.grown(r, W, H);
             ASSERT_EQ(out.u0, expected_out.u0);
@@ -66,8 +67,8 @@ TEST(GaussianBlur, EqualsThePlainSeparableDefinitionBitForBit) {
             ASSERT_EQ(out.v1, expected_out.v1);
             const std::vector<float> want = referenceBlur(before, W, H, sigma, out);
             for (std::size_t i = 0; i < img.size(); ++i)
-              ASSERT_EQ(img[i], want[i]) << W << " x " << H << (allow_avx512 ? ", wide" : ", 8 lanes") << ", sigma "
-                                         << sigma << ", pixel " << i % W << ", " << i / W;
+              ASSERT_EQ(img[i], want[i]) << W << " x " << H << (path == VectorPath::kWidest ? ", widest" : ", 8 lanes")
+                                         << ", sigma " << sigma << ", pixel " << i % W << ", " << i / W;
             ++cases;
           }
         }

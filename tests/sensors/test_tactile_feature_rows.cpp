@@ -54,7 +54,7 @@ TEST(TactileFeatureRows, Avx2PathGivesThePortableBits) {
       dark_fast[b] = dark_port[b] = static_cast<std::uint8_t>(b % 11 == 0);
     }
     featureRow(r.input(), ig, 0.6f, blocks, lr_fast.data(), diff_fast.data(), dark_fast.data());
-    featureRow(r.input(), ig, 0.6f, blocks, lr_port.data(), diff_port.data(), dark_port.data(), false);
+    featureRow(r.input(), ig, 0.6f, blocks, lr_port.data(), diff_port.data(), dark_port.data(), VectorPath::kPortable);
     int dark_blocks = 0;
     for (int b = 0; b < blocks; ++b) {
       EXPECT_EQ(diff_fast[b], diff_port[b]) << "block " << b << " of " << blocks;
@@ -73,7 +73,7 @@ TEST(TactileFeatureRows, DefinitionFollowsItsFormulas) {
   const Row r = randomRow(16, 5u);
   std::vector<float> lr(16), diff(8, 1.0f);
   std::vector<std::uint8_t> dark(8, 0);
-  featureRow(r.input(), ig, 0.6f, 8, lr.data(), diff.data(), dark.data(), false);
+  featureRow(r.input(), ig, 0.6f, 8, lr.data(), diff.data(), dark.data(), VectorPath::kPortable);
   for (int b = 0; b < 8; ++b) {
     double sum = 1.0;
     bool is_dark = false;
