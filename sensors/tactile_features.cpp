@@ -62,6 +62,17 @@ double maxOf(const double* x, int n, double m) {
   return std::max(std::max(m0, m1), std::max(m2, m3));
 }
 
+// lit[i] = 1 for the contact blocks with photometric data (mask[i] != 0, valid[i] > 0), else 0.
+void markLitBlocks(const std::uint8_t* __restrict mask, const std::uint8_t* __restrict valid, int n,
+                   std::uint8_t* __restrict lit) {
+  for (int i = 0; i < n; ++i) lit[i] = static_cast<std::uint8_t>((mask[i] != 0) & (valid[i] > 0));
+}
+
+// out[i] = depth[i] where lit[i], else 0.
+void copyLitDepths(const float* __restrict depth, const std::uint8_t* __restrict lit, int n, float* __restrict out) {
+  for (int i = 0; i < n; ++i) out[i] = lit[i] ? depth[i] : 0.f;
+}
+
 }  // namespace
 
 double calibrateNormalForce(const std::vector<NormalForceSample>& samples) {
@@ -226,12 +237,18 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
   holes_.clear();
   for (auto& row : ratio_sums_) row.clear();
   for (auto& row : row_ratio_sums_) row.resize(bw);
+  // Each block row's contact blocks lie in [row_begin, row_end) (empty where it has none): the
+  // passes over contact blocks below visit those spans only.
+  row_begin_.assign(bh, 0);
+  row_end_.assign(bh, 0);
   for (int by = 0; by < bh; ++by) {
     const std::uint8_t* mask_row = &mask[by * bw];
-    int first = 0, last = bw - 1;  // the row's contact blocks lie in first .. last
+    int first = 0, last = bw - 1;
     while (first < bw && !mask_row[first]) ++first;
     if (first == bw) continue;
     while (!mask_row[last]) --last;
+    row_begin_[by] = first;
+    row_end_[by] = last + 1;
     const std::size_t row0 = static_cast<std::size_t>(B * by) * W, row1 = row0 + W;
     blockRatioSumsRow(&rgb[3 * row0], &rgb[3 * row1], &inv_bg_[3 * row0], &inv_bg_[3 * row1], ig, first, last + 1,
                       row_ratio_sums_[0].data(), row_ratio_sums_[1].data(), row_ratio_sums_[2].data());
@@ -257,8 +274,7 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
   // Marker-covered contact blocks have no photometric depth: fill them from their neighbours
   // (inpainting, inward from the hole's rim), so markers do not dent the integral.
   filled_.resize(nb);
-  if (!holes_.empty())
-    for (int k = 0; k < nb; ++k) filled_[k] = static_cast<std::uint8_t>((mask[k] != 0) & (valid_[k] > 0));
+  if (!holes_.empty()) markLitBlocks(mask.data(), valid_.data(), nb, filled_.data());
   for (int pass = 0; pass < 16 && !holes_.empty(); ++pass) {
     std::size_t kept = 0;
     just_filled_.clear();
@@ -290,23 +306,28 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
   // blocks with photometric depth). The neighbours come from a copy with a one-block border where
   // a block without photometric depth (or outside the image) holds 0 and counts 0: adding 0 leaves
   // the sum's bits as skipping it would, so the loop needs no bounds or validity tests.
+  // Outside a row's span every block is 0 in the copy and has mean 0, which leaves the maximum
+  // (>= 0) as it is; inside it the blocks are added in index order, as over the whole image.
   const int pw = bw + 2;
   lit_depth_padded_.assign(static_cast<std::size_t>(pw) * (bh + 2), 0.f);
   lit_padded_.assign(static_cast<std::size_t>(pw) * (bh + 2), 0);
-  for (int by = 0; by < bh && count > 0; ++by)  // without contact blocks there is nothing to average
-    for (int bx = 0; bx < bw; ++bx) {
-      const int k = by * bw + bx, kp = (by + 1) * pw + bx + 1;
-      const bool lit = (mask[k] != 0) & (valid_[k] > 0);
-      lit_depth_padded_[kp] = lit ? diag.depth_blocks_mm[k] : 0.f;
-      lit_padded_[kp] = static_cast<std::uint8_t>(lit);
-    }
   double integral = 0, dmax = 0;
-  for (int k = 0; k < nb && count > 0; ++k)
-    if (mask[k]) integral += diag.depth_blocks_mm[k];
+  for (int by = 0; by < bh; ++by) {
+    const int b0 = row_begin_[by], n = row_end_[by] - b0, k0 = by * bw + b0, kp0 = (by + 1) * pw + b0 + 1;
+    if (n == 0) continue;
+    markLitBlocks(&mask[k0], &valid_[k0], n, &lit_padded_[kp0]);
+    copyLitDepths(&diag.depth_blocks_mm[k0], &lit_padded_[kp0], n, &lit_depth_padded_[kp0]);
+    for (int i = 0; i < n; ++i)
+      if (mask[k0 + i]) integral += diag.depth_blocks_mm[k0 + i];
+  }
   block_means_.resize(bw);
-  for (int by = 0; by < bh && count > 0; ++by) {
-    blockMeansRow(&lit_depth_padded_[by * pw], &lit_padded_[by * pw], pw, bw, &mask[by * bw], block_means_.data());
-    dmax = maxOf(block_means_.data(), bw, dmax);
+  for (int by = 0; by < bh; ++by) {
+    const int b0 = row_begin_[by], n = row_end_[by] - b0;
+    if (n == 0) continue;
+    // The rows above and below may reach further than this one: their blocks are only neighbours.
+    blockMeansRow(&lit_depth_padded_[by * pw + b0], &lit_padded_[by * pw + b0], pw, n, &mask[by * bw + b0],
+                  block_means_.data());
+    dmax = maxOf(block_means_.data(), n, dmax);
   }
   diag.indentation_integral_mm3 = integral * block_area_mm2;
   msg.max_indentation_mm = msg.in_contact ? dmax : 0.0;

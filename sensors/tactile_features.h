@@ -107,6 +107,7 @@ class TactileFeatureExtractor {
   std::vector<float> row_ratio_sums_[3];  // one block row's ratio sums (blockRatioSumsRow)
   std::vector<std::uint8_t> lit_padded_;
   std::vector<std::uint8_t> valid_, dark_, filled_;
+  std::vector<int> row_begin_, row_end_;  // each block row's span of contact blocks (extract)
   BlockMaskScratch mask_scratch_;
 };
 
