@@ -111,24 +111,54 @@ TactileFeatureExtractor::TactileFeatureExtractor(const TactileGrid& grid, const 
 
 void TactileFeatureExtractor::setGainScaledBackground() {
   const std::size_t N = bg_.size() / 3;
+  // Where the LEDs are bright enough to saturate the camera, the frame can read no more than 255.
   for (int c = 0; c < 3; ++c) {
     gain_bg_[c].resize(N);
-    for (std::size_t i = 0; i < N; ++i) gain_bg_[c][i] = static_cast<float>(gain_[c]) * bg_[3 * i + c];
+    for (std::size_t i = 0; i < N; ++i) gain_bg_[c][i] = std::min(255.f, static_cast<float>(gain_[c]) * bg_[3 * i + c]);
   }
 }
 
 Eigen::Vector3d TactileFeatureExtractor::estimateGain(const std::vector<std::uint8_t>& rgb) {
   const int W = grid_.width_px, H = grid_.height_px;
+  // The printed dots at rest: a sample on one is dark whatever the gain.
+  const auto dots = markerRestPositionsPx(grid_, optics_);
+  const double clear_px = optics_.marker_radius_mm / grid_.mm_per_px + 1.5;
+  const auto on_a_dot = [&](int u, int v) {
+    for (const auto& d : dots)
+      if ((d - Eigen::Vector2d(u, v)).squaredNorm() < clear_px * clear_px) return true;
+    return false;
+  };
   Eigen::Vector3d gain;
   for (int c = 0; c < 3; ++c) {
     samples_.clear();
+    saturating_gains_.clear();
+    std::size_t all = 0, n = 0, saturated = 0;  // n, saturated: of the samples off the dots and not dead (black)
     for (int v = 3; v < H; v += 8)
-      for (int u = 3; u < W; u += 8) {
+      for (int u = 3; u < W; u += 8, ++all) {
         const int i = v * W + u;
-        samples_.push_back(static_cast<float>(rgb[3 * i + c]) * inv_bg_[3 * i + c]);
+        const std::uint8_t value = rgb[3 * i + c];
+        if (value < 255) samples_.push_back(static_cast<float>(value) * inv_bg_[3 * i + c]);
+        if (value == 0 || on_a_dot(u, v)) continue;
+        ++n;
+        saturated += value == 255;
+        saturating_gains_.push_back(255.f * inv_bg_[3 * i + c]);  // the gain from which it saturates
       }
-    // Markers and dead pixels (a few percent of the field) sit in the low tail: the median ignores them.
-    auto mid = samples_.begin() + samples_.size() / 2;
+    if (n > 0 && saturated > n / 2) {
+      // A saturated pixel says only that the gain is at least 255 / its background, and the median
+      // is one of them: take the gain at which as many of the background's pixels saturate as did
+      // (its brightest parts first). The dots and dead pixels, dark at any gain, are not counted.
+      auto k = saturating_gains_.begin() + static_cast<std::ptrdiff_t>(saturated - 1);
+      std::nth_element(saturating_gains_.begin(), k, saturating_gains_.end());
+      gain[c] = *k;
+      continue;
+    }
+    // Markers and dead pixels (a few percent of the field) sit in the low tail and saturated pixels
+    // in the high one, above every other: the median ignores both.
+    if (samples_.empty()) {  // nothing but saturated dots: no evidence either way
+      gain[c] = 1.0;
+      continue;
+    }
+    auto mid = samples_.begin() + static_cast<std::ptrdiff_t>(std::min(all / 2, samples_.size() - 1));
     std::nth_element(samples_.begin(), mid, samples_.end());
     gain[c] = std::max(1e-3f, *mid);
   }

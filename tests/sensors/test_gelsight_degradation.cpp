@@ -68,6 +68,35 @@ TEST(GelSightDegradation, LedDimmingScalesImageButGainCompensationKeepsDepth) {
   EXPECT_LT(d1.contact_area_mm2, h1.contact_area_mm2);  // the rim falls below the DN threshold
 }
 
+// LEDs bright enough to saturate the camera (the documented range reaches 2x): the pad at rest
+// still reads no contact, because the gain is estimated from the pixels that did not saturate and
+// the background it is compared with saturates where the frame does; a press is still seen.
+TEST(GelSightDegradation, LedsThatSaturateTheCameraGiveNoFalseContact) {
+  GelSightModel healthy(GelSightParams{}, Rng(2));
+  const TactileMsg h1 = healthy.sense(33'000, sphere(10, 0.6));
+  for (double led : {1.5, 2.0}) {
+    TactileDegradation d;
+    d.led_intensity = Eigen::Vector3d(led, led, led);
+    GelSightModel bright(withDegradation(d), Rng(2));
+    const TactileMsg b0 = bright.sense(0, {});
+    int saturated = 0;
+    for (std::uint8_t v : b0.rgb) saturated += v == 255;
+    EXPECT_GT(saturated, static_cast<int>(b0.rgb.size() / 20)) << led;  // the case this test is about
+    for (int k = 1; k <= 3; ++k) EXPECT_FALSE(bright.sense(33'000 * k, {}).in_contact) << led << " frame " << k;
+    const TactileMsg b1 = bright.sense(4 * 33'000, sphere(10, 0.6));
+    std::printf("LEDs %.1fx: %d of %zu values saturated; press area %.2f vs %.2f mm2, depth %.3f vs %.3f mm\n", led,
+                saturated, b0.rgb.size(), b1.contact_area_mm2, h1.contact_area_mm2, b1.max_indentation_mm,
+                h1.max_indentation_mm);
+    EXPECT_LT(b1.contact_area_mm2, 1.5 * h1.contact_area_mm2) << led;
+    // At 1.5x a third of the values saturate and the press is still found; at 2x nearly all do,
+    // and the image has little left to show it with (docs/sensors.md, "Degradation").
+    if (led == 1.5) {
+      EXPECT_TRUE(b1.in_contact);
+      EXPECT_GT(b1.contact_area_mm2, 0.5 * h1.contact_area_mm2);
+    }
+  }
+}
+
 TEST(GelSightDegradation, GelWearLowersSensitivityAndForce) {
   GelSightModel healthy(GelSightParams{}, Rng(3));
   TactileDegradation d;
