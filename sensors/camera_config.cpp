@@ -99,8 +99,10 @@ CameraSettings loadCameraSettings(const ConfigNode& node) {
     m.enabled = c->boolean("enabled", m.enabled);
     m.exposure = c->numberIn("exposure", m.exposure, 0.01, 100.0);
     m.light_scale = c->numberIn("light_scale", m.light_scale, 0.2, 2.0);
-    m.illuminant_K = c->numberIn("illuminant_K", m.illuminant_K, 1000.0, 40000.0);
-    m.white_balance_K = c->numberIn("white_balance_K", m.white_balance_K, 1000.0, 40000.0);
+    // Below about 1900 K the black-body fit (blackbodyRgb) has no blue at all, which no white
+    // balance can undo; 2800-6500 K is the D435i colour camera's manual white-balance range.
+    m.illuminant_K = c->numberIn("illuminant_K", m.illuminant_K, 2000.0, 40000.0);
+    m.white_balance_K = c->numberIn("white_balance_K", m.white_balance_K, 2800.0, 6500.0);
     m.glare = c->numberIn("glare", m.glare, 0.0, 10.0);
     m.read_noise = c->numberIn("read_noise", m.read_noise, 0.0, 0.5);
     m.shot_noise = c->numberIn("shot_noise", m.shot_noise, 0.0, 0.5);

@@ -61,20 +61,27 @@ const std::vector<float>& depthNoiseQuantiles() {
 
 CameraSettings::CameraSettings() : intrinsics(d435iIntrinsics(640, 480)) {}
 
-CameraIntrinsics d435iIntrinsics(int width_px, int height_px, double hfov_deg) {
+double d435iFocalPx(int width_px, int height_px, double hfov_deg) {
   TWIN_DEMAND(width_px > 0 && height_px > 0, "image size must be positive");
   TWIN_DEMAND(hfov_deg > 1 && hfov_deg < 179, "HFOV must lie in (1, 179) degrees");
+  const double f_imager = 0.5 * kD435iImagerWidthPx / std::tan(0.5 * hfov_deg * kPi / 180.0);
+  // The mode scales the imager to cover the output, then crops the centre.
+  return f_imager * std::max(static_cast<double>(width_px) / kD435iImagerWidthPx,
+                             static_cast<double>(height_px) / kD435iImagerHeightPx);
+}
+
+CameraIntrinsics d435iIntrinsics(int width_px, int height_px, double hfov_deg) {
   CameraIntrinsics K;
   K.width_px = width_px;
   K.height_px = height_px;
-  K.fx = K.fy = 0.5 * width_px / std::tan(0.5 * hfov_deg * kPi / 180.0);
+  K.fx = K.fy = d435iFocalPx(width_px, height_px, hfov_deg);
   K.cx = 0.5 * (width_px - 1);
   K.cy = 0.5 * (height_px - 1);
   return K;
 }
 
 double stereoFocalPx(const CameraSettings& s) {
-  return 0.5 * s.intrinsics.width_px / std::tan(0.5 * s.depth.hfov_deg * kPi / 180.0);
+  return d435iFocalPx(s.intrinsics.width_px, s.intrinsics.height_px, s.depth.hfov_deg);
 }
 
 double depthNoiseRms_m(double z_m, const CameraSettings& s) {

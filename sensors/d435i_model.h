@@ -2,8 +2,8 @@
 // Sensor model of an Intel RealSense D435i-like RGB-D camera, applied to a noise-free render.
 //
 // Depth (active IR stereo, depth origin at the left imager, right imager B = 50 mm along +x):
-//  - noise: Gaussian, RMS = Z^2 * s / (f * B) (Intel's tuning guide; f = 0.5 Xres / tan(HFOV/2),
-//    s = subpixel accuracy), then quantised to uint16 millimetres;
+//  - noise: Gaussian, RMS = Z^2 * s / (f * B) (Intel's tuning guide; f = the mode's focal length in
+//    pixels, d435iFocalPx below; s = subpixel accuracy), then quantised to uint16 millimetres;
 //  - invalid (0) where nothing is hit, closer than the minimum range f*B/max_disparity or beyond
 //    max range;
 //  - invalid where the right imager cannot see the point (stereo occlusion): on the far surface
@@ -35,7 +35,7 @@ namespace twin::sensors {
 
 struct DepthModelSettings {
   bool enabled = true;                 ///< false: depth = true depth quantised, no noise, no invalids except no-hit
-  double hfov_deg = 87.0;              ///< stereo imagers' horizontal field of view (D435i: 87 deg)
+  double hfov_deg = 87.0;              ///< stereo imagers' horizontal FOV over their 1280 columns (D435i: 87 deg)
   double baseline_m = 0.050;           ///< left-right imager baseline (D435i: 50 mm)
   double subpixel = 0.08;              ///< subpixel accuracy s of the disparity search (typ. 0.05-0.1)
   double max_disparity_px = 126;       ///< disparity search range; sets the minimum range f*B/126
@@ -73,9 +73,18 @@ struct CameraSettings {
   CameraSettings();
 };
 
-/// D435i-like pinhole intrinsics: square pixels, f = 0.5 * width / tan(HFOV/2), principal point at
-/// the image centre ((W-1)/2, (H-1)/2 in pixel-centre coordinates). 640x480 and 848x480 are the
-/// usual depth modes; any size is accepted.
+/// The D435i's depth imagers are 1280 x 800 pixels; `hfov_deg` (87 by the datasheet) spans their
+/// 1280 columns, which the 1280 x 720 mode keeps whole (87 x 56.2 deg; the sheet says 87 x 58).
+/// Every other mode scales the imager by max(W / 1280, H / 800) to cover W x H and crops the centre:
+/// 848 x 480 keeps the width (86.6 x 56.2 deg), 640 x 480 keeps the height and crops the width
+/// (scale 0.6: 76.7 x 61.3 deg, fx 404.6 px). That 0.6 is the ratio of published 640 x 480 and
+/// 1280 x 720 calibrations of D435-series cameras (e.g. fx about 385-390 and 640-650 px).
+constexpr int kD435iImagerWidthPx = 1280, kD435iImagerHeightPx = 800;
+/// Focal length in pixels of a W x H mode (square pixels), as above.
+double d435iFocalPx(int width_px, int height_px, double hfov_deg = 87.0);
+/// D435i-like pinhole intrinsics of a W x H mode: fx = fy = d435iFocalPx, principal point at the
+/// image centre ((W-1)/2, (H-1)/2 in pixel-centre coordinates). 640x480 and 848x480 are the usual
+/// depth modes; any size is accepted.
 CameraIntrinsics d435iIntrinsics(int width_px, int height_px, double hfov_deg = 87.0);
 
 /// Stereo focal length in pixels used by the noise and occlusion models: that of the stereo imagers

@@ -45,7 +45,7 @@ TEST(CameraDepth, PlaneAtHalfMetreMatchesTheNoiseModel) {
   const double n = st.valid, mean = st.mean_mm, sd = st.sd_mm;
   ASSERT_GT(n, 0.9 * 640 * 480);
   const double rms_mm = depthNoiseRms_m(0.5, s) * 1000;
-  EXPECT_NEAR(rms_mm, 1.19, 0.01);  // 0.5^2 * 0.08 / (337.2 px * 0.05 m)
+  EXPECT_NEAR(rms_mm, 0.99, 0.01);  // 0.5^2 * 0.08 / (404.6 px * 0.05 m), the 640 x 480 mode
   std::printf("plane at 0.5 m: mean %.3f mm, sd %.3f mm, model RMS %.3f mm, %.0f valid\n", mean, sd, rms_mm, n);
   EXPECT_NEAR(mean, 500.0, 1.0);
   EXPECT_NEAR(sd, rms_mm, 0.3 * rms_mm);
@@ -169,7 +169,7 @@ TEST(CameraDepth, RangeLimitsInvalidate) {
   s.depth.max_range_m = 2.0;
   RgbdCamera cam(s, sharedContext());
   Rng rng(5);
-  EXPECT_NEAR(minRange_m(s), 337.2 * 0.05 / 126, 0.01);
+  EXPECT_NEAR(minRange_m(s), 404.6 * 0.05 / 126, 0.001);
   for (double z : {0.1, 3.0}) {
     RenderScene scene = frontLitScene();
     scene.meshes.push_back(square(1, z, 10.0, 0.5f));

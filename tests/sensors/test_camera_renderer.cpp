@@ -191,6 +191,23 @@ TEST(CameraRenderer, PortableDepthReadGivesTheSameImages) {
   EXPECT_LT(hits, static_cast<long>(a.depth_m.size()));
 }
 
+// The D435i's modes as the datasheet and published calibrations give them: the 87 deg FOV spans
+// the 1280-column imager (1280 x 720 keeps it whole, 848 x 480 scales it), while 640 x 480 keeps
+// the imager's 800 rows at 480 and crops the width: its focal length is 0.6 of 1280 x 720's.
+TEST(CameraIntrinsics, D435iModesScaleTheImagerAndCropIt) {
+  const auto fov = [](double half_extent_px, double f_px) { return 2 * std::atan(half_extent_px / f_px) * 180 / M_PI; };
+  const CameraIntrinsics hd = d435iIntrinsics(1280, 720), wide = d435iIntrinsics(848, 480), vga = d435iIntrinsics(640, 480);
+  EXPECT_NEAR(fov(640, hd.fx), 87.0, 1e-9);
+  EXPECT_NEAR(fov(360, hd.fy), 58.0, 2.0);  // the sheet's vertical 58 deg, to its stated tolerance
+  EXPECT_NEAR(fov(424, wide.fx), 87.0, 0.5);
+  EXPECT_NEAR(vga.fx / hd.fx, 0.6, 1e-12);
+  EXPECT_NEAR(fov(240, vga.fy), fov(400, hd.fy), 1e-9);  // the whole imager height
+  EXPECT_LT(fov(320, vga.fx), 80.0);                      // not 87: the width is cropped
+  EXPECT_DOUBLE_EQ(vga.fx, vga.fy);
+  EXPECT_DOUBLE_EQ(vga.cx, 319.5);
+  EXPECT_DOUBLE_EQ(vga.cy, 239.5);
+}
+
 TEST(CameraConfig, LoadsSettingsAndRejectsMistakes) {
   const ConfigNode ok = ConfigNode::loadString(R"(
 preset: d435i_848x480
@@ -215,6 +232,8 @@ rgb: {light_scale: 0.4, illuminant_K: 4000}
       EXPECT_NE(std::string(e.what()).find("camera.yaml"), std::string::npos) << e.what();
     }
   };
+  expectError("rgb: {white_balance_K: 1500}", "[2800, 6500]");  // no camera balances that far
+  expectError("rgb: {illuminant_K: 1500}", "rgb.illuminant_K");    // the fit has no blue there
   expectError("rgb: {light_scale: 3}", "rgb.light_scale");
   expectError("rgb: {light_scale: 3}", "[0.2, 2]");
   expectError("depth: {subpixle: 0.1}", "unknown key");
