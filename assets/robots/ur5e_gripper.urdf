@@ -182,12 +182,14 @@
     <origin xyz="0 0 0" rpy="0 0 0"/>
   </joint>
 
-  <!-- 0.9 kg body, 75 x 130 x 100 mm, from the flange face along tool z. -->
+  <!-- 0.805 kg body (with the fingers and pads the gripper is 0.925 kg, the 2F-85's; reference
+       ur5e-and-gripper.md), 75 x 130 x 100 mm, from the flange face along tool z; inertia of a
+       uniform box. -->
   <link name="gripper_body">
     <inertial>
       <origin xyz="0 0 0.05" rpy="0 0 0"/>
-      <mass value="0.9"/>
-      <inertia ixx="0.0020175" ixy="0" ixz="0" iyy="0.001171875" iyz="0" izz="0.00168938"/>
+      <mass value="0.805"/>
+      <inertia ixx="0.00180454" ixy="0" ixz="0" iyy="0.00104818" iyz="0" izz="0.00151103"/>
     </inertial>
     <visual><geometry><mesh filename="meshes/gripper_body.obj"/></geometry></visual>
     <collision>

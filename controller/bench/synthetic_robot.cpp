@@ -50,7 +50,7 @@ RobotDescription syntheticUr5eDescription() {
              link("wrist_2_link", 1.3, {0, 0.01634, -0.0018}, {0.00136, 0.00128, 0.00097}),
              link("wrist_3_link", 0.365, {0, 0, -0.001159}, {0.000187, 0.000189, 0.000258}),
              link("flange", 0, {0, 0, 0}, {0, 0, 0}),
-             link("gripper_body", 1.02, {0, 0, 0.06}, {0.0022, 0.0013, 0.0017}),
+             link("gripper_body", 0.925, {0, 0, 0.06}, {0.0020, 0.0012, 0.0015}),
              link("tcp", 0, {0, 0, 0}, {0, 0, 0})};
   using T = JointDescription::Type;
   r.joints = {joint("shoulder_pan_joint", T::kRevolute, "base_link", "shoulder_link", pose(0, 0, 0.1625, 0, 0, 0), 150),

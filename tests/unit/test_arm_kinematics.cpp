@@ -44,8 +44,8 @@ TEST_F(ArmKinematicsTest, JointOrderAndPayload) {
   const std::vector<std::string> expected = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
                                              "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
   EXPECT_EQ(arm_.jointNames(), expected);
-  // wrist_3 carries the whole gripper: 0.365 + 0.9 + 2 x (0.05 + 0.01) kg.
-  EXPECT_NEAR(arm_.bodyMass(5), 0.365 + 0.9 + 0.12, 1e-12);
+  // wrist_3 carries the whole gripper: 0.365 + 0.805 + 2 x (0.05 + 0.01) kg.
+  EXPECT_NEAR(arm_.bodyMass(5), 0.365 + 0.805 + 0.12, 1e-12);
   EXPECT_TRUE(arm_.hasFrame("flange"));
   EXPECT_FALSE(arm_.hasFrame("left_pad"));  // moves with a finger joint the arm model lacks
 }

@@ -39,11 +39,11 @@ TEST(UrdfLoader, ShippedRobotHasPublishedMassesAndLimits) {
     EXPECT_DOUBLE_EQ(j.effort, 235);
     EXPECT_DOUBLE_EQ(j.velocity, 0.15);
   }
-  // Arm 20.6 kg (published) is links 1-6 plus base; the gripper adds about 1 kg.
+  // Arm 20.6 kg (published) is links 1-6 plus base; the gripper adds 0.925 kg.
   double arm_mass = 0;
   for (const char* l : arm) arm_mass += robot.link(l).mass_kg;
   EXPECT_NEAR(arm_mass + robot.link("base_link").mass_kg, 21.7, 0.1);
-  EXPECT_NEAR(robot.totalMass() - arm_mass - robot.link("base_link").mass_kg, 1.02, 0.01);
+  EXPECT_NEAR(robot.totalMass() - arm_mass - robot.link("base_link").mass_kg, 0.925, 1e-9);  // the 2F-85's
   // The shoulder's inertia frame is rolled by pi/2; its CoM is in the ROS-style link frame.
   const LinkDescription& shoulder = robot.link("shoulder_link");
   EXPECT_NEAR(shoulder.com_L().z(), -0.02561, 1e-12);
