@@ -202,6 +202,31 @@ std::vector<NodeContact> PhysicsWorld::nodeContacts() const {
   return out;
 }
 
+std::vector<RigidContact> PhysicsWorld::rigidContacts() const {
+  std::vector<RigidContact> out;
+  btDispatcher* dispatcher = world_->getDispatcher();
+  const double h = solverStepSeconds();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    for (int k = 0; k < manifold->getNumContacts(); ++k) {
+      const btManifoldPoint& p = manifold->getContactPoint(k);
+      // The normal points from b toward a; the solver's impulses push a along it and along the
+      // friction directions (zero for points the last step did not solve).
+      const btVector3 impulse_on_a = p.m_normalWorldOnB * p.getAppliedImpulse() +
+                                     p.m_lateralFrictionDir1 * p.m_appliedImpulseLateral1 +
+                                     p.m_lateralFrictionDir2 * p.m_appliedImpulseLateral2;
+      RigidContact c;
+      c.a = manifold->getBody0();
+      c.b = manifold->getBody1();
+      c.point_on_a_W = toEigen(p.getPositionWorldOnA());
+      c.point_on_b_W = toEigen(p.getPositionWorldOnB());
+      c.force_on_a_W = toEigen(impulse_on_a) / h;
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
 void PhysicsWorld::adoptMultiBody(btMultiBody* body) { parts_->multibodies.emplace_back(body); }
 
 void PhysicsWorld::adoptCollisionObject(btCollisionObject* object, btCollisionShape* shape) {

@@ -9,6 +9,7 @@
 
 #include "core/time.h"
 #include "sim/node_contacts.h"
+#include "sim/rigid_contacts.h"
 #include "sim/physics_settings.h"
 
 class btDeformableMultiBodyDynamicsWorld;
@@ -55,6 +56,9 @@ class PhysicsWorld {
   /// Node contacts resolved in the last step, with the force each collider exerted on each node.
   /// The force is the node's contact velocity change times its mass over h.
   std::vector<NodeContact> nodeContacts() const;
+  /// Contacts between rigid and multibody colliders resolved in the last solver step (the last
+  /// substep), each with the force on its first body: the solver's impulses over that step.
+  std::vector<RigidContact> rigidContacts() const;
   btDeformableMultiBodyDynamicsWorld& bullet() { return *world_; }
   /// Takes ownership of a multibody built elsewhere (robot, probes) so it is deleted with the world.
   void adoptMultiBody(btMultiBody* body);

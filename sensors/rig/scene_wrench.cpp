@@ -11,9 +11,15 @@ const char* const kGripperLinks[] = {"gripper_body", "left_finger", "right_finge
 }  // namespace
 
 SceneWrench::SceneWrench(const GraspScene& scene) {
-  for (const char* name : kGripperLinks)
+  for (const char* name : kGripperLinks) {
     for (const auto& l : scene.description().links)
       if (l.name == name && l.mass_kg > 0) parts_.push_back({l.name, l.mass_kg, l.com_L(), {}, 0});
+    if (const btCollisionObject* c = scene.robot().collider(name)) colliders_.push_back(c);
+  }
+}
+
+bool SceneWrench::belowTheFlange(const btCollisionObject* collider) const {
+  return std::find(colliders_.begin(), colliders_.end(), collider) != colliders_.end();
 }
 
 FlangeWrench flangeWrenchOf(const Eigen::Isometry3d& X_WS, const std::vector<PointForceW>& forces) {
@@ -44,9 +50,17 @@ FlangeWrench SceneWrench::measure(const GraspScene& scene, TimeUs now_us) {
     // The flange supports the part against gravity and accelerates it: it feels m (g - a).
     forces_.push_back({p, part.mass_kg * (g_W - a)});
   }
-  // The object pushes on the pads with the opposite of the force the pads exert on its nodes.
+  // Everything else that touches the gripper pushes on the flange through it: the object on any
+  // part (pads, fingers, body) with the opposite of the force that part exerts on its nodes, and
+  // rigid bodies (the table, a probe) with their contact forces. Contacts between two of the
+  // gripper's own parts are internal to what the sensor carries and cancel, so they are skipped.
   for (const auto& c : scene.world().nodeContacts())
-    if (c.collider == scene.pad(0) || c.collider == scene.pad(1)) forces_.push_back({scene.object().nodePosition(c.node), -c.force_W});
+    if (belowTheFlange(c.collider)) forces_.push_back({scene.object().nodePosition(c.node), -c.force_W});
+  for (const auto& c : scene.world().rigidContacts()) {
+    const bool a = belowTheFlange(c.a), b = belowTheFlange(c.b);
+    if (a && !b) forces_.push_back({c.point_on_a_W, c.force_on_a_W});
+    if (b && !a) forces_.push_back({c.point_on_b_W, -c.force_on_a_W});
+  }
   return flangeWrenchOf(robot.linkPose("flange"), forces_);
 }
 

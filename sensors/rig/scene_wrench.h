@@ -9,6 +9,8 @@
 
 #include "core/time.h"
 
+class btCollisionObject;
+
 namespace twin {
 class GraspScene;
 
@@ -30,7 +32,8 @@ FlangeWrench flangeWrenchOf(const Eigen::Isometry3d& X_WS, const std::vector<Poi
 
 /// Newton-Euler on the rigid gripper below the flange (gripper body, fingers, pads): the flange
 /// carries their weight, their inertial force (accelerations by finite differences of the centres
-/// of mass between calls) and the object's contact forces on the pads. Rotational inertia of the
+/// of mass between calls) and every contact force on them from outside: the object's (on any of
+/// the parts) and rigid bodies' (the table, when a finger or the body hits it). Rotational inertia of the
 /// gripper parts is neglected (its angular acceleration term is below the sensor noise in grasps).
 class SceneWrench {
  public:
@@ -45,7 +48,9 @@ class SceneWrench {
     Eigen::Vector3d p_prev[2];  // centre of mass at the two previous calls
     int history = 0;
   };
+  bool belowTheFlange(const btCollisionObject* collider) const;
   std::vector<Part> parts_;
+  std::vector<const btCollisionObject*> colliders_;  // of the gripper's parts
   std::vector<PointForceW> forces_;  // this call's, kept to reuse its storage
   TimeUs last_us_ = -1;
   double dt_s_ = 0;

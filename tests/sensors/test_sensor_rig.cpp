@@ -186,6 +186,73 @@ TEST(SensorRig, WristSensorReadsTheGrippersWeightAtRest) {
   EXPECT_LT(mean.head<2>().norm(), 0.1);
 }
 
+// The fingertips pressed onto the table: the arm's joint torques hold up the arm and push the tool
+// down with F (J^T [0; F] at the tcp), with a soft joint PD on the pose where the tips touch so that
+// the arm does not tip over. Before 2026-12-25 the true wrench took only the object's forces on the
+// pads, and the sensor read the gripper's weight alone here. Checked: (1) the push is felt, fz well
+// below m g - F / 2 (tool down, +z of the flange frame points down); (2) the reading is the weight
+// plus the contact forces the physics reports on the gripper, rotated into the flange frame (the
+// sign and frame of the rigid contacts); (3) the table pushes up with at least F. Measured: the
+// table's mean force 27.2 N for F = 20 N (the contact alternates between the two fingers each step,
+// and the PD holding the pose adds to the push), fz -18.1 N.
+TEST(SensorRig, WristSensorFeelsTheTablePushingOnTheFingers) {
+  HomeScene home;
+  GraspScene& scene = home.scene;
+  const ArmKinematics& kin = scene.kinematics();
+  Eigen::Isometry3d X_WT = kin.tipPose(home.q);
+  const Eigen::Vector3d ball = scene.objectStartPose().translation();
+  // 0.15 m beside the ball, the finger tips (20 mm below the tcp) on the table top (z = 0).
+  X_WT.translation() = Eigen::Vector3d(ball.x(), ball.y() + 0.15, 0.020);
+  const IkResult ik = kin.inverseKinematics(X_WT, home.q);
+  ASSERT_LT(ik.position_error_m, 1e-5);
+  scene.robot().setArmState(ik.q);
+  Recorder rec;
+  SensorRigSettings settings;
+  settings.camera_enabled = false;
+  SensorRig rig(settings, 3, rec);
+  rig.start(scene);
+  double gripper_kg = 0;
+  std::vector<const btCollisionObject*> gripper;
+  for (const char* n : {"gripper_body", "left_finger", "right_finger", "left_pad", "right_pad"}) {
+    for (const auto& l : scene.description().links)
+      if (l.name == n) gripper_kg += l.mass_kg;
+    gripper.push_back(scene.robot().collider(n));
+  }
+  const double F = 20.0;
+  Vector6d wrench_T = Vector6d::Zero();  // [torque; force] at the tcp, in W
+  wrench_T(5) = -F;
+  Eigen::Vector3d table_on_gripper_W = Eigen::Vector3d::Zero();
+  int steps = 0;
+  while (scene.world().time() < 600'000) {
+    const Vector6d q = scene.robot().armPositions(), qd = scene.robot().armVelocities();
+    const Vector6d hold = 200.0 * (ik.q - q) - 20.0 * qd;
+    scene.robot().applyArmTorques(kin.gravityTorques(q, {0, 0, -9.81}) + kin.jacobian(q).transpose() * wrench_T + hold);
+    scene.world().step();
+    rig.afterStep(scene, scene.world().time());
+    if (scene.world().time() <= 400'000) continue;
+    for (const RigidContact& c : scene.world().rigidContacts()) {
+      const bool a = std::count(gripper.begin(), gripper.end(), c.a) > 0, b = std::count(gripper.begin(), gripper.end(), c.b) > 0;
+      if (a && c.b == scene.table()) table_on_gripper_W += c.force_on_a_W;
+      if (b && c.a == scene.table()) table_on_gripper_W -= c.force_on_a_W;
+    }
+    ++steps;
+  }
+  table_on_gripper_W /= steps;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (const auto& w : rec.wrenches)
+    if (w.m.capture_us > 400'000) mean += w.m.force_S_N, ++n;
+  ASSERT_GT(n, 100);
+  mean /= n;
+  const Eigen::Matrix3d R_WS = scene.robot().linkPose("flange").linear();
+  const Eigen::Vector3d expected_S = R_WS.transpose() * (Eigen::Vector3d(0, 0, -9.81 * gripper_kg) + table_on_gripper_W);
+  std::printf("fingers pushed onto the table with %.0f N: table force %.2f %.2f %.2f N (W); fz %.3f N, expected %.3f N\n", F,
+              table_on_gripper_W.x(), table_on_gripper_W.y(), table_on_gripper_W.z(), mean.z(), expected_S.z());
+  EXPECT_LT(mean.z(), gripper_kg * 9.81 - F / 2);
+  EXPECT_LT((mean - expected_S).norm(), 0.02 * F);
+  EXPECT_GT(table_on_gripper_W.z(), F);
+}
+
 /// The pads' simulated contact force (N) per trace row: {t_s, left, right}.
 std::vector<std::array<double, 3>> padForcesFromTrace(const std::string& csv) {
   const auto split = [](const std::string& line) {
@@ -265,6 +332,27 @@ TEST(SensorRig, PadsReadTheGraspedBallAndItsForceDuringTheHoldAndNothingBeforeCo
     EXPECT_GT(median, 0.9) << "pad " << f;
     EXPECT_LT(median, 1.1) << "pad " << f;
   }
+  // The wrist sensor during the hold (arm still, ball lifted): the weight of the gripper and the
+  // ball, the ball's share coming only through the simulated contacts (the object's mass is that
+  // of its tet mesh, a little under the nominal sphere's). Tool down: along +z of the flange frame.
+  const GraspScene scene(scenario);
+  double gripper_kg = 0;
+  for (const auto& l : scene.description().links)
+    for (const char* n : {"gripper_body", "left_finger", "right_finger", "left_pad", "right_pad"})
+      if (l.name == n) gripper_kg += l.mass_kg;
+  const double object_kg = scene.object().totalMass();
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (const auto& w : rec.wrenches) {
+    const double t = toSeconds(w.m.capture_us);
+    if (t > hold_start + 0.1 && t < hold_start + scenario.grasp.hold_s) mean += w.m.force_S_N, ++n;
+  }
+  ASSERT_GT(n, 100);
+  mean /= n;
+  const double object_read_kg = mean.z() / 9.81 - gripper_kg;
+  std::printf("F/T in the hold: fz %.3f N, the ball's share %.4f kg of its %.4f kg\n", mean.z(), object_read_kg, object_kg);
+  EXPECT_NEAR(object_read_kg, object_kg, 0.02 * object_kg);  // measured 48.1 of 48.0 g; the noise averages to 0.2 g
+  EXPECT_LT(mean.head<2>().norm(), 0.1);
 }
 
 TEST(SensorRig, SensorsNeverPerturbThePhysics) {
