@@ -201,8 +201,10 @@ double TactileFeatureExtractor::trackMarker(const Eigen::Vector2d& around, Eigen
   return sw;
 }
 
-void TactileFeatureExtractor::setReferenceFrame(const std::vector<std::uint8_t>& rgb) {
-  TWIN_DEMAND(static_cast<int>(rgb.size()) == grid_.pixels() * 3, "reference frame size");
+void TactileFeatureExtractor::setReferenceFrame(const std::vector<std::uint8_t>& raw) {
+  TWIN_DEMAND(static_cast<int>(raw.size()) == grid_.pixels() * 3, "reference frame size");
+  dead_pixels_.learn(raw, grid_.width_px, grid_.height_px);
+  const std::vector<std::uint8_t>& rgb = dead_pixels_.corrected(raw);
   gain_ = estimateGain(rgb);
   setGainScaledBackground();
   computeLumaRatio(rgb, gain_);
@@ -214,7 +216,7 @@ void TactileFeatureExtractor::setReferenceFrame(const std::vector<std::uint8_t>&
 void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag) {
   const int W = grid_.width_px, H = grid_.height_px;
   TWIN_DEMAND(static_cast<int>(msg.rgb.size()) == W * H * 3, "tactile image size");
-  const std::vector<std::uint8_t>& rgb = msg.rgb;
+  const std::vector<std::uint8_t>& rgb = dead_pixels_.corrected(msg.rgb);
   const Eigen::Vector3d gain = gain_;
   diag.gain = gain;
   const int B = kBlock, bw = W / B, bh = H / B, nb = bw * bh;

@@ -29,6 +29,7 @@
 #include "core/messages.h"
 #include "sensors/tactile_block_mask.h"
 #include "sensors/tactile_heightmap.h"
+#include "sensors/dead_pixel_map.h"
 #include "sensors/tactile_render.h"
 
 namespace twin {
@@ -74,7 +75,8 @@ class TactileFeatureExtractor {
   TactileFeatureExtractor(const TactileGrid& grid, const TactileOptics& optics, std::vector<float> background_rgb,
                           const TactilePipelineParams& params);
 
-  /// Tracks the markers in a no-contact frame; their centroids become the rest positions.
+  /// Tracks the markers in a no-contact frame; their centroids become the rest positions. Its
+  /// pixels stuck black are the dead pixels that every later frame is corrected for (dead_pixel_map.h).
   void setReferenceFrame(const std::vector<std::uint8_t>& rgb);
   /// Fills every derived field of msg (in_contact ... markers) from msg.rgb.
   void extract(TactileMsg& msg, TactileDiagnostics& diag);
@@ -110,6 +112,7 @@ class TactileFeatureExtractor {
   std::vector<std::uint8_t> valid_, dark_, filled_;
   std::vector<int> row_begin_, row_end_;  // each block row's span of contact blocks (extract)
   BlockMaskScratch mask_scratch_;
+  DeadPixelMap dead_pixels_;  // learned from the reference frame; extract works on corrected frames
 };
 
 }  // namespace twin

@@ -185,18 +185,31 @@ TEST(GelSightDegradation, BlurOfOnePixelKeepsTheSignalsAndWiderBlurIsReadAsConta
   EXPECT_LT(three.second.first.mean_shear_mm.x(), 0.1);
 }
 
+// Dead pixels are learned from the reference frame and corrected from their neighbours before the
+// pipeline reads a frame (dead_pixel_map.h). Until 2026-12-25 they were read as dark dots: from a
+// few percent their no-data blocks joined into holes that the mask filled, and a press's area grew
+// by half at 5 % (the whole field at 30 %).
 TEST(GelSightDegradation, DeadPixelsAreBlackAtTheSetFractionAndIgnored) {
-  TactileDegradation d;
-  d.dead_pixel_fraction = 0.01;
-  GelSightModel pad(withDegradation(d), Rng(6)), healthy(GelSightParams{}, Rng(6));
-  const TactileMsg m = pad.sense(0, {});
-  int black = 0;
-  for (std::size_t i = 0; i < m.rgb.size(); i += 3) black += m.rgb[i] == 0 && m.rgb[i + 1] == 0 && m.rgb[i + 2] == 0;
-  EXPECT_EQ(black, static_cast<int>(std::llround(0.01 * 320 * 240)));
-  EXPECT_FALSE(m.in_contact);
-  const TactileMsg c = pad.sense(33'000, sphere(10, 0.6)), h = healthy.sense(33'000, sphere(10, 0.6));
-  EXPECT_NEAR(c.contact_area_mm2 / h.contact_area_mm2, 1.0, 0.05);
-  EXPECT_NEAR(c.max_indentation_mm, h.max_indentation_mm, 0.05);
+  GelSightModel healthy(GelSightParams{}, Rng(6));
+  const TactileMsg h = healthy.sense(33'000, sphere(10, 0.6));
+  for (double fraction : {0.01, 0.05, 0.2}) {
+    TactileDegradation d;
+    d.dead_pixel_fraction = fraction;
+    GelSightModel pad(withDegradation(d), Rng(6));
+    const TactileMsg m = pad.sense(0, {});
+    int black = 0;
+    for (std::size_t i = 0; i < m.rgb.size(); i += 3) black += m.rgb[i] == 0 && m.rgb[i + 1] == 0 && m.rgb[i + 2] == 0;
+    EXPECT_EQ(black, static_cast<int>(std::llround(fraction * 320 * 240)));  // the delivered image keeps them
+    EXPECT_FALSE(m.in_contact) << fraction;
+    const TactileMsg c = pad.sense(33'000, sphere(10, 0.6));
+    std::printf("dead pixels %.0f %%: area %.2f vs %.2f mm2, depth %.3f vs %.3f mm, force %.3f vs %.3f N\n", 100 * fraction,
+                c.contact_area_mm2, h.contact_area_mm2, c.max_indentation_mm, h.max_indentation_mm,
+                c.normal_force_estimate_N, h.normal_force_estimate_N);
+    const double tol = 0.02;  // measured within 0.4 % at 1, 5 and 20 %
+    EXPECT_NEAR(c.contact_area_mm2 / h.contact_area_mm2, 1.0, tol) << fraction;
+    EXPECT_NEAR(c.max_indentation_mm, h.max_indentation_mm, 0.05) << fraction;
+    EXPECT_NEAR(c.normal_force_estimate_N / h.normal_force_estimate_N, 1.0, tol) << fraction;
+  }
 }
 
 TEST(GelSightDegradation, RecalibrationOffsetShiftsReconstructedDepth) {
