@@ -30,10 +30,11 @@ namespace {
 class CameraCostProbe : public StepListener {
  public:
   explicit CameraCostProbe(const SensorRigSettings& settings)
-      : timing_(settings.timing), lights_(settings.lights), camera_(settings.camera), rng_(Rng(1).substream("camera")) {
+      : timing_(settings.timing), lights_(settings.lights), object_{settings.object_albedo, settings.object_specular},
+        camera_(settings.camera), rng_(Rng(1).substream("camera")) {
     camera_.setPose(settings.camera.X_WC);
   }
-  void start(const GraspScene& scene) override { render_ = std::make_unique<SceneRender>(scene, lights_); }
+  void start(const GraspScene& scene) override { render_ = std::make_unique<SceneRender>(scene, lights_, object_); }
   void afterStep(const GraspScene& scene, TimeUs now_us) override {
     if (!isDue(now_us, timing_.camera_period_us, timing_.camera_phase_us)) return;
     const sensors::RenderScene& rs = render_->update(scene);
@@ -56,6 +57,7 @@ class CameraCostProbe : public StepListener {
  private:
   SensorTiming timing_;
   std::vector<sensors::Light> lights_;
+  SceneRender::Appearance object_;
   sensors::RgbdCamera camera_;
   Rng rng_;
   std::unique_ptr<SceneRender> render_;

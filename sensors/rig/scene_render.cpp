@@ -22,7 +22,7 @@ sensors::RenderMesh boxMesh(std::uint64_t id, const Eigen::Vector3d& half, const
 
 }  // namespace
 
-SceneRender::SceneRender(const GraspScene& scene, const std::vector<sensors::Light>& lights) {
+SceneRender::SceneRender(const GraspScene& scene, const std::vector<sensors::Light>& lights, const Appearance& object) {
   std::uint64_t id = 1;
   // Table: the box the physics uses, a light wood colour.
   scene_.meshes.push_back(boxMesh(id++, GraspScene::tableHalfExtents(), GraspScene::tablePose()));
@@ -47,8 +47,8 @@ SceneRender::SceneRender(const GraspScene& scene, const std::vector<sensors::Lig
   sensors::RenderMesh obj;
   obj.id = id++;
   obj.dynamic = true;
-  obj.albedo = Eigen::Vector3f(0.85f, 0.55f, 0.15f);  // an orange foam ball
-  obj.specular = 0.05f;
+  obj.albedo = object.albedo;
+  obj.specular = object.specular;
   for (const auto& f : scene.object().restMesh().surface)
     for (int k = 0; k < 3; ++k) obj.indices.push_back(static_cast<std::uint32_t>(f[k]));
   obj.positions_M.resize(static_cast<std::size_t>(scene.object().nodeCount()));

@@ -11,10 +11,16 @@ class GraspScene;
 
 class SceneRender {
  public:
+  /// How the object looks (SensorRigSettings::object_albedo, object_specular).
+  struct Appearance {
+    Eigen::Vector3f albedo{0.85f, 0.55f, 0.15f};
+    float specular = 0.05f;
+  };
   /// lights: the scene's lights (SensorRigSettings::lights), at most MeshRenderer::kMaxLights.
-  SceneRender(const GraspScene& scene, const std::vector<sensors::Light>& lights);
+  SceneRender(const GraspScene& scene, const std::vector<sensors::Light>& lights, const Appearance& object);
   /// Updates poses and the object's surface to the scene's current state.
   const sensors::RenderScene& update(const GraspScene& scene);
+  const sensors::RenderMesh& objectMesh() const { return scene_.meshes[object_mesh_]; }
 
  private:
   struct LinkVisual {

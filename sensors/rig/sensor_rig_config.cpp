@@ -55,7 +55,7 @@ sensors::Light loadLight(const ConfigNode& n) {
 }  // namespace
 
 SensorRigSettings loadSensorRigSettings(const ConfigNode& n, TimeUs step_us) {
-  n.allowOnly({"timing", "camera_enabled", "camera", "lights", "tactile", "ft"});
+  n.allowOnly({"timing", "camera_enabled", "camera", "lights", "object_appearance", "tactile", "ft"});
   SensorRigSettings s = defaultSensorRigSettings();
   s.camera_enabled = n.boolean("camera_enabled", true);
   if (auto t = n.optionalMap("timing")) s.timing = loadSensorTiming(*t, step_us);
@@ -71,6 +71,14 @@ SensorRigSettings loadSensorRigSettings(const ConfigNode& n, TimeUs step_us) {
                            std::to_string(lights.size()));
     s.lights.clear();
     for (const ConfigNode& l : lights) s.lights.push_back(loadLight(l));
+  }
+  if (auto a = n.optionalMap("object_appearance")) {
+    a->allowOnly({"albedo", "specular"});
+    const std::vector<double> c = a->vector("albedo", 3, {0.85, 0.55, 0.15});
+    for (double v : c)
+      if (!(v >= 0 && v <= 1)) a->fail("albedo", "expected three numbers in [0, 1] (linear RGB)");
+    s.object_albedo = Eigen::Vector3f(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
+    s.object_specular = static_cast<float>(a->numberIn("specular", s.object_specular, 0.0, 1.0));
   }
   if (auto t = n.optionalMap("tactile")) s.gelsight = loadGelSightParams(*t);
   if (auto f = n.optionalMap("ft")) {

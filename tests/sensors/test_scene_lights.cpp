@@ -84,7 +84,7 @@ TEST(SceneLights, DirectionChangesTheCameraImageAsTheShadingModelSays) {
   quiet.camera.rgb.enabled = false;  // noise-free images: the comparison is of the shading alone
   sensors::RgbdCamera camera(quiet.camera);
   Rng rng(3);
-  SceneRender lit_from_above(scene, down.lights), lit_from_below(scene, up.lights);
+  SceneRender lit_from_above(scene, down.lights, {}), lit_from_below(scene, up.lights, {});
   const sensors::RenderScene& a = lit_from_above.update(scene);
   ASSERT_EQ(a.lights.size(), 1u);
   EXPECT_EQ(a.lights[0].vector_W, Eigen::Vector3d(0, 0, -1));  // passed through unchanged

@@ -133,7 +133,7 @@ TEST(SensorRig, CameraFramesFromTheWorkerEqualInlineCapturesAtTheSameTicks) {
   const std::uint64_t seed = 5;
   SensorRig rig(settings, seed, rec);
   rig.start(scene);
-  SceneRender inline_render(scene, settings.lights);
+  SceneRender inline_render(scene, settings.lights, {settings.object_albedo, settings.object_specular});
   sensors::RgbdCamera inline_camera(settings.camera);
   Rng inline_rng = Rng(seed).substream("camera");
   std::vector<CameraFrameMsg> expected;
@@ -386,6 +386,39 @@ TEST(SensorRig, ScenarioSensorSectionIsValidatedWithFieldNames) {
       500);
   EXPECT_FALSE(s.camera_enabled);
   EXPECT_GT(s.ft.force_noise_sigma_N.x(), 1.0);  // the FT 300's 1.2 N, aged
+  EXPECT_NE(bad("sensors:\n  object_appearance: {specular: 1.5}\n").find("sensors.object_appearance.specular"), std::string::npos);
+  EXPECT_NE(bad("sensors:\n  object_appearance: {albedo: [1, 2, 0]}\n").find("[0, 1] (linear RGB)"), std::string::npos);
+  EXPECT_NE(bad("sensors:\n  object_appearance: {gloss: 1}\n").find("unknown key"), std::string::npos);
+}
+
+// A glossy object (sensors.object_appearance) reaches the camera's scene, and under the default
+// key light shows glare and loses depth as the depth model documents for specular surfaces
+// (specular >= specular_threshold, near the mirror direction): the same frame of the default
+// scene rendered with the matte default ball and with a glossy one.
+TEST(SensorRig, AGlossyObjectShowsHighlightsAndLosesDepthWhereTheMatteOneDoesNot) {
+  const SensorRigSettings glossy = loadSensorRigSettings(
+      ConfigNode::loadString("sensors:\n  object_appearance: {albedo: [0.2, 0.5, 0.9], specular: 0.9}\n", "s.yaml")
+          .map("sensors"),
+      500);
+  HomeScene home;
+  SceneRender matte_render(home.scene, glossy.lights, {}), glossy_render(home.scene, glossy.lights,
+                                                                        {glossy.object_albedo, glossy.object_specular});
+  EXPECT_FLOAT_EQ(glossy_render.objectMesh().specular, 0.9f);
+  EXPECT_FLOAT_EQ(glossy_render.objectMesh().albedo.z(), 0.9f);
+  EXPECT_FLOAT_EQ(matte_render.objectMesh().specular, 0.05f);
+  sensors::RgbdCamera camera(glossy.camera);
+  Rng r1(3), r2(3);
+  const CameraFrameMsg m = camera.capture(matte_render.update(home.scene), 0, r1);
+  const CameraFrameMsg g = camera.capture(glossy_render.update(home.scene), 0, r2);
+  int brighter = 0, lost_depth = 0;
+  for (std::size_t i = 0; i < m.depth_mm.size(); ++i) {
+    const int lm = m.rgb[3 * i] + m.rgb[3 * i + 1] + m.rgb[3 * i + 2], lg = g.rgb[3 * i] + g.rgb[3 * i + 1] + g.rgb[3 * i + 2];
+    brighter += lg >= 600 && lm < 600;
+    lost_depth += m.depth_mm[i] > 0 && g.depth_mm[i] == 0;
+  }
+  std::printf("glossy ball: %d pixels near white that were not, %d pixels lost depth\n", brighter, lost_depth);
+  EXPECT_GT(brighter, 10);
+  EXPECT_GT(lost_depth, 10);
 }
 
 // The default periods fit only some physics steps (the F/T's 500 us needs a step that divides it):
