@@ -204,7 +204,7 @@ int run(const RunOptions& o) {
     return s.sim_failure ? 3 : 0;
   } catch (const InputError& e) {
     // Named by the file, or by the --set that gave the field its value.
-    return fail(namingFile(namingOverride(e, overrides, "--set"), o.scenario).what(), 2);
+    return fail(namingFile(namingOverride(e, overrides, "--set", o.scenario), o.scenario).what(), 2);
   } catch (const std::filesystem::filesystem_error& e) {
     // An output folder that cannot be made or written (--out or --dump under a file, no permission).
     return fail(e.path1().string() + ": " + e.code().message() +

@@ -33,7 +33,10 @@ ConfigNode loadConfigWithOverrides(const std::string& path, const std::vector<Co
                                    const std::string& option);
 
 /// `e` named by the last override whose field it is about (the field, one inside it, or a section
-/// on its path), with the file's line left out; `e` itself when it is about no overridden field.
-InputError namingOverride(const InputError& e, const std::vector<ConfigOverride>& overrides, const std::string& option);
+/// on its path), with the file's line left out; when it is about another field of `scenario_file`,
+/// `e` with the overrides in effect listed after its problem (the field may be wrong only against
+/// one of them); else `e` itself.
+InputError namingOverride(const InputError& e, const std::vector<ConfigOverride>& overrides, const std::string& option,
+                          const std::string& scenario_file);
 
 }  // namespace twin

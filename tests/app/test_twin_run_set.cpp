@@ -3,6 +3,7 @@
 // is an error that names it, before anything is written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -60,6 +61,10 @@ TEST(TwinRunSet, ABadOverrideNamesItselfAndWritesNothing) {
       {"controller.slip_gain=[1", "'--set controller.slip_gain=[1': the value is not YAML"},
       {"grasp..x=1", "'--set': expected KEY=VALUE"},
       {"grasp.hold_s=", "no value after '='"},
+      // A list given whole: its entries' errors name the --set; one entry alone cannot be set.
+      {"sensors.lights=[{direction: [0, 0, 0]}]",
+       "'--set sensors.lights=[{direction: [0, 0, 0]}]': field 'sensors.lights[0].direction': must be a non-zero vector"},
+      {"sensors.lights[0].direction=[0, 0, -1]", "a list's entries cannot be changed one by one; give the whole list"},
       {"hold_s", "no '='"},
   };
   for (const auto& [arg, expected] : cases) {
@@ -70,5 +75,25 @@ TEST(TwinRunSet, ABadOverrideNamesItselfAndWritesNothing) {
   }
   EXPECT_EQ(slurp(dir / "o" / "summary.json"), kEarlierSummary);
   EXPECT_FALSE(fs::exists(dir / "o" / "trace.csv"));
+  fs::remove_all(dir);
+}
+
+// A field of the file that is wrong only against an overridden one: the error is the file's, at the
+// field's own line (not "line 1", as when the overridden tree lost the parser's marks), and says
+// which overrides were in effect.
+TEST(TwinRunSet, AFileFieldWrongOnlyAgainstAnOverrideNamesItsLineAndTheOverride) {
+  const fs::path dir = freshDir("twin_run_set_cross");
+  const fs::path base = writeScenario(dir, "base.yaml", "");
+  std::string text = slurp(base);
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 3;
+  text += "sensors:\n  camera:\n    depth:\n      dark_return_hi: 0.12\n";
+  { std::ofstream(base) << text; }
+  std::string out;
+  EXPECT_EQ(runTwin(shortTrial(base, dir / "o", "--set sensors.camera.depth.dark_return_lo=0.5"), &out), 2) << out;
+  EXPECT_NE(out.find("base.yaml: field 'sensors.camera.depth.dark_return_hi': dark_return_hi (0.12) must exceed "
+                     "dark_return_lo (0.5) (line " + std::to_string(line) + "); the scenario as changed by --set "
+                     "sensors.camera.depth.dark_return_lo=0.5"),
+            std::string::npos)
+      << out;
   fs::remove_all(dir);
 }
