@@ -14,10 +14,15 @@ namespace {
 std::string describe(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";
   // A file that is not YAML at all (a CSV given as a model) parses as one long scalar.
-  if (n.IsScalar()) return textForMessage(n.Scalar());
+  if (n.IsScalar()) return n.Tag() == "!" ? "the quoted text " + textForMessage(n.Scalar()) : textForMessage(n.Scalar());
   if (n.IsSequence()) return "a list";
   return "a map";
 }
+
+// A quoted scalar ("3", 'true') is text in YAML, though yaml-cpp would convert it: a number or a
+// flag written as text is more likely a mistake than meant, so it is not taken as one. yaml-cpp
+// tags a quoted scalar "!" and a plain one "?".
+bool plainScalar(const YAML::Node& n) { return n.IsScalar() && n.Tag() != "!"; }
 
 std::string rangeText(double lo, double hi) {
   std::ostringstream s;
@@ -114,7 +119,7 @@ std::vector<ConfigNode> ConfigNode::sequence(const std::string& key) const {
 double ConfigNode::number(const std::string& key) const {
   const YAML::Node n = required(key);
   double v = 0;
-  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v))
+  if (!plainScalar(n) || !YAML::convert<double>::decode(n, v) || !std::isfinite(v))
     fail(key, "expected a finite number, found " + describe(n));
   return v;
 }
@@ -139,7 +144,7 @@ long long ConfigNode::integer(const std::string& key, long long fallback, long l
   if (!has(key)) return fallback;
   const YAML::Node n = node_[key];
   long long v = 0;
-  if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v))
+  if (!plainScalar(n) || !YAML::convert<long long>::decode(n, v))
     fail(key, "expected an integer, found " + describe(n));
   if (v < lo || v > hi) fail(key, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " + std::to_string(v));
   return v;
@@ -149,7 +154,7 @@ bool ConfigNode::boolean(const std::string& key, bool fallback) const {
   if (!has(key)) return fallback;
   const YAML::Node n = node_[key];
   bool v = false;
-  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) fail(key, "expected true or false, found " + describe(n));
+  if (!plainScalar(n) || !YAML::convert<bool>::decode(n, v)) fail(key, "expected true or false, found " + describe(n));
   return v;
 }
 
@@ -181,7 +186,7 @@ std::vector<double> ConfigNode::vector(const std::string& key, std::size_t lengt
                   (n.IsSequence() ? "a list of " + std::to_string(n.size()) : describe(n)));
   std::vector<double> out(length);
   for (std::size_t i = 0; i < length; ++i) {
-    if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], out[i]) || !std::isfinite(out[i]))
+    if (!plainScalar(n[i]) || !YAML::convert<double>::decode(n[i], out[i]) || !std::isfinite(out[i]))
       fail(key, "element " + std::to_string(i) + ": expected a finite number, found " + describe(n[i]));
   }
   return out;

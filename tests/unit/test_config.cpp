@@ -53,6 +53,25 @@ TEST(Config, OutOfRangeAndWrongTypeSayWhatWasExpected) {
   }
 }
 
+// A quoted value is text in YAML: a number, whole number, flag or list entry written in quotes is
+// an error that says so, not silently converted.
+TEST(Config, QuotedNumbersAndFlagsAreTextNotValues) {
+  auto c = ConfigNode::loadString("age: \"3\"\nn: '4'\non: \"true\"\nxy: [1, \"2\"]\nok: 3\n", "q.yaml");
+  const auto message = [&](auto read) -> std::string {
+    try {
+      read();
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(message([&] { c.number("age"); }).find("found the quoted text '3'"), std::string::npos);
+  EXPECT_NE(message([&] { c.integer("n", 0, 0, 10); }).find("q.yaml: field 'n'"), std::string::npos);
+  EXPECT_NE(message([&] { c.boolean("on", false); }).find("found the quoted text 'true'"), std::string::npos);
+  EXPECT_NE(message([&] { c.vector("xy", 2); }).find("q.yaml: field 'xy'"), std::string::npos);
+  EXPECT_DOUBLE_EQ(c.number("ok"), 3.0);
+}
+
 TEST(Config, MissingFileAndSyntaxErrorNameTheFile) {
   EXPECT_THROW(ConfigNode::loadFile("/nonexistent/x.yaml"), InputError);
   try {
