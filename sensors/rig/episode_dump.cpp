@@ -45,7 +45,7 @@ EpisodeDump::EpisodeDump(const std::string& dir) : dir_(dir) {
 
 void EpisodeDump::onWrench(const WrenchMsg& m, TimeUs delivered_us) {
   char line[256];
-  std::snprintf(line, sizeof line, "%.4f,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d\n", toSeconds(m.capture_us),
+  std::snprintf(line, sizeof line, "%.6f,%.6f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d\n", toSeconds(m.capture_us),
                 toSeconds(delivered_us), m.force_S_N.x(), m.force_S_N.y(), m.force_S_N.z(), m.torque_S_Nm.x(),
                 m.torque_S_Nm.y(), m.torque_S_Nm.z(), m.saturated ? 1 : 0);
   ft_csv_ << line;
@@ -61,7 +61,7 @@ void EpisodeDump::onTactile(const TactileMsg& m, TimeUs delivered_us) {
   if (m.in_contact)
     std::snprintf(centroid, sizeof centroid, "%.4g,%.4g", m.contact_centroid_mm.x(), m.contact_centroid_mm.y());
   char line[448];
-  std::snprintf(line, sizeof line, "%.4f,%.4f,%d,%d,%.4g,%s,%.4g,%.4g,%.4g,%.4g,%.4g,%s,%.9g\n", toSeconds(m.capture_us),
+  std::snprintf(line, sizeof line, "%.6f,%.6f,%d,%d,%.4g,%s,%.4g,%.4g,%.4g,%.4g,%.4g,%s,%.9g\n", toSeconds(m.capture_us),
                 toSeconds(delivered_us), f, m.in_contact ? 1 : 0, m.contact_area_mm2, centroid, m.normal_force_estimate_N,
                 m.max_indentation_mm, m.mean_shear_mm.x(), m.mean_shear_mm.y(), m.slip_indicator, file.c_str(),
                 m.mm_per_px);
@@ -88,7 +88,7 @@ void EpisodeDump::onCameraFrame(const CameraFrameMsg& m, TimeUs delivered_us) {
   const Eigen::Vector3d p = m.X_WC.translation();
   const CameraIntrinsics& k = m.intrinsics;
   char line[512];
-  std::snprintf(line, sizeof line, "%d,%.4f,%.4f,%s,%s,%d,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n",
+  std::snprintf(line, sizeof line, "%d,%.6f,%.6f,%s,%s,%d,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n",
                 index, toSeconds(m.capture_us), toSeconds(delivered_us), rgb_file.c_str(), depth_file.c_str(), w, h,
                 k.fx, k.fy, k.cx, k.cy, p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z());
   camera_csv_ << line;

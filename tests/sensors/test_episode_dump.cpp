@@ -61,8 +61,8 @@ TEST(EpisodeDump, TactileRowsLeaveTheCentroidEmptyWithoutContact) {
             "capture_s,delivered_s,finger,in_contact,contact_area_mm2,centroid_x_mm,centroid_y_mm,"
             "normal_force_estimate_N,max_indentation_mm,shear_x_mm,shear_y_mm,slip_indicator,file,mm_per_px");
   // (0, 0) would be a contact at the field's centre: without contact the two cells are empty.
-  EXPECT_EQ(rows[1], "0.0170,0.0290,0,0,0,,,0,0,0,0,0,tactile/left_0000_t000.0170s.png,0.0625");
-  EXPECT_EQ(rows[2], "0.0500,0.0620,1,1,12.5,1.5,-2.25,0.8,0.4,0,0,0,tactile/right_0000_t000.0500s.png,0.0625");
+  EXPECT_EQ(rows[1], "0.017000,0.029000,0,0,0,,,0,0,0,0,0,tactile/left_0000_t000.0170s.png,0.0625");
+  EXPECT_EQ(rows[2], "0.050000,0.062000,1,1,12.5,1.5,-2.25,0.8,0.4,0,0,0,tactile/right_0000_t000.0500s.png,0.0625");
   EXPECT_TRUE(fs::exists(dir / "tactile" / "left_0000_t000.0170s.png"));
   EXPECT_TRUE(fs::exists(dir / "tactile" / "right_0000_t000.0500s.png"));
   fs::remove_all(dir);

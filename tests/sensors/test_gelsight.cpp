@@ -87,6 +87,11 @@ TEST(GelSight, FlatPressGivesUniformPatchGrowingWithIndentation) {
     std::printf("flat d %.2f: area %.2f mm2 (geometric %.2f), force %.3f N, max %.3f mm\n", d, m.contact_area_mm2,
                 M_PI * a_expected * a_expected, m.normal_force_estimate_N, m.max_indentation_mm);
     EXPECT_TRUE(m.in_contact);
+    // The patch is the punch's contact disc widened by the gel's spreading (sigma 0.15 mm) where the
+    // rim's shading still passes the threshold: measured 0.26 mm wider in radius at every depth.
+    const double widening_mm = std::sqrt(m.contact_area_mm2 / M_PI) - a_expected;
+    EXPECT_GT(widening_mm, 0.1) << d;
+    EXPECT_LT(widening_mm, 0.4) << d;
     EXPECT_GT(m.contact_area_mm2, last_area);
     EXPECT_GT(m.normal_force_estimate_N, last_force);
     EXPECT_NEAR(m.max_indentation_mm, d, 0.04);  // measured: 0.027 mm at most
