@@ -185,7 +185,18 @@ TEST(CameraRgb, WarmIlluminantAgainstDaylightBalanceTintsRed) {
     b += f.rgb[i + 2];
   }
   std::printf("3000 K light, 6500 K balance: R/B = %.3f\n", r / b);
-  EXPECT_GT(r / b, 1.5);
+  EXPECT_NEAR(r / b, 2.0, 0.1);  // docs/sensors.md: 2.0 on grey (measured 2.02)
+  // Balanced for the light it is under, the camera sees grey as grey again.
+  s.rgb.white_balance_K = 3000;
+  RgbdCamera balanced(s, sharedContext());
+  Rng rng2(7);
+  const CameraFrameMsg n = balanced.capture(scene, 0, rng2);
+  double rn = 0, bn = 0;
+  for (std::size_t i = 0; i < n.rgb.size(); i += 3) {
+    rn += n.rgb[i];
+    bn += n.rgb[i + 2];
+  }
+  EXPECT_NEAR(rn / bn, 1.0, 0.02);
   const Eigen::Vector3f neutral = blackbodyRgb(6500);
   EXPECT_NEAR(neutral.x(), 1.0f, 0.05f);
   EXPECT_NEAR(neutral.z(), 1.0f, 0.05f);

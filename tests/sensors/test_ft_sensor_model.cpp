@@ -132,6 +132,28 @@ TEST(FtSensor, AgeingRaisesNoiseAndDriftAndLowersGain) {
   EXPECT_NEAR(a.torque_drift_rw_Nm_per_sqrt_s.y(), 0.00004 * 4.0, 1e-15);
   EXPECT_NEAR(a.force_gain.z(), 0.98, 1e-12);
   EXPECT_NEAR(a.force_bias_N.y(), 0.2, 1e-12);
+  // The torque channels and the linear drift rate age by the same documented factors.
+  EXPECT_NEAR(a.torque_noise_sigma_Nm.z(), 0.0008 * 1.4, 1e-15);
+  EXPECT_NEAR(a.torque_gain.x(), 0.98, 1e-12);
+  EXPECT_NEAR(a.torque_bias_Nm.x(), 0.001 * 4.0, 1e-15);
+  FtSensorParams drifting = p;
+  drifting.force_drift_rate_N_per_s.setConstant(0.01);
+  drifting.torque_drift_rate_Nm_per_s.setConstant(0.001);
+  drifting.force_drift_rw_N_per_sqrt_s.setZero();  // only ageing's 0.008 N/sqrt(s): 0.025 N over 10 s
+  const FtSensorParams ad = agedFtParams(drifting, 4.0, r);
+  EXPECT_NEAR(ad.force_drift_rate_N_per_s.y(), 0.01 * 3.0, 1e-12);  // x (1 + 0.50 / yr)
+  EXPECT_NEAR(ad.torque_drift_rate_Nm_per_s.z(), 0.001 * 3.0, 1e-15);
+  // And they reach the signal: a tared, aged sensor at rest reads its bias, drifting by the rate.
+  FtSensorModel sensor(ad, Rng(3));
+  const auto mean_fy = [&](TimeUs from, TimeUs to) {
+    double sum = 0;
+    int n = 0;
+    for (TimeUs t = from; t < to; t += 500, ++n) sum += sensor.sample(t, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()).force_S_N.y();
+    return sum / n;
+  };
+  const double early = mean_fy(0, 100'000), late = mean_fy(10'000'000, 10'100'000);
+  EXPECT_NEAR(early, 0.2, 0.05);
+  EXPECT_NEAR(late - early, 0.03 * 10.0, 0.075);  // 10 s at 0.03 N/s, within 3 random-walk sigmas
   const FtSensorParams same = agedFtParams(p, 0.0, r);
   EXPECT_EQ(same.force_noise_sigma_N, p.force_noise_sigma_N);
   EXPECT_THROW(agedFtParams(p, -1.0, r), InvariantError);
