@@ -178,25 +178,22 @@ TEST(CameraRgb, WarmIlluminantAgainstDaylightBalanceTintsRed) {
   s.rgb.illuminant_K = 3000;
   RgbdCamera warm(s, sharedContext());
   Rng rng(7);
-  const CameraFrameMsg f = warm.capture(scene, 0, rng);
-  double r = 0, b = 0;
-  for (std::size_t i = 0; i < f.rgb.size(); i += 3) {
-    r += f.rgb[i];
-    b += f.rgb[i + 2];
-  }
-  std::printf("3000 K light, 6500 K balance: R/B = %.3f\n", r / b);
-  EXPECT_NEAR(r / b, 2.0, 0.1);  // docs/sensors.md: 2.0 on grey (measured 2.02)
+  const auto red_over_blue = [](const CameraFrameMsg& f) {
+    double r = 0, b = 0;
+    for (std::size_t i = 0; i < f.rgb.size(); i += 3) {
+      r += f.rgb[i];
+      b += f.rgb[i + 2];
+    }
+    return r / b;
+  };
+  const double rb = red_over_blue(warm.capture(scene, 0, rng));
+  std::printf("3000 K light, 6500 K balance: R/B = %.3f\n", rb);
+  EXPECT_NEAR(rb, 2.0, 0.1);  // docs/sensors.md: 2.0 on grey (measured 2.02)
   // Balanced for the light it is under, the camera sees grey as grey again.
   s.rgb.white_balance_K = 3000;
   RgbdCamera balanced(s, sharedContext());
   Rng rng2(7);
-  const CameraFrameMsg n = balanced.capture(scene, 0, rng2);
-  double rn = 0, bn = 0;
-  for (std::size_t i = 0; i < n.rgb.size(); i += 3) {
-    rn += n.rgb[i];
-    bn += n.rgb[i + 2];
-  }
-  EXPECT_NEAR(rn / bn, 1.0, 0.02);
+  EXPECT_NEAR(red_over_blue(balanced.capture(scene, 0, rng2)), 1.0, 0.02);
   const Eigen::Vector3f neutral = blackbodyRgb(6500);
   EXPECT_NEAR(neutral.x(), 1.0f, 0.05f);
   EXPECT_NEAR(neutral.z(), 1.0f, 0.05f);

@@ -56,6 +56,17 @@ struct HomeScene {
   HomeScene() { scene.robot().setArmState(q); }
 };
 
+// The links below the flange: what the wrist sensor carries.
+const char* const kGripperLinks[] = {"gripper_body", "left_finger", "right_finger", "left_pad", "right_pad"};
+
+double gripperMassKg(const GraspScene& scene) {
+  double kg = 0;
+  for (const auto& l : scene.description().links)
+    for (const char* n : kGripperLinks)
+      if (l.name == n) kg += l.mass_kg;
+  return kg;
+}
+
 TEST(SensorRig, FirstMessageReflectingAChangeArrivesExactlyAtCapturePlusLatency) {
   HomeScene home;
   GraspScene& scene = home.scene;
@@ -167,10 +178,7 @@ TEST(SensorRig, WristSensorReadsTheGrippersWeightAtRest) {
   settings.camera_enabled = false;
   SensorRig rig(settings, 3, rec);
   rig.start(scene);
-  double gripper_mass = 0;
-  for (const auto& l : scene.description().links)
-    for (const char* n : {"gripper_body", "left_finger", "right_finger", "left_pad", "right_pad"})
-      if (l.name == n) gripper_mass += l.mass_kg;
+  const double gripper_mass = gripperMassKg(scene);
   while (scene.world().time() < 300'000) {
     scene.robot().applyArmTorques(scene.kinematics().gravityTorques(scene.robot().armPositions(), {0, 0, -9.81}));
     scene.world().step();
@@ -211,13 +219,9 @@ TEST(SensorRig, WristSensorFeelsTheTablePushingOnTheFingers) {
   settings.camera_enabled = false;
   SensorRig rig(settings, 3, rec);
   rig.start(scene);
-  double gripper_kg = 0;
+  const double gripper_kg = gripperMassKg(scene);
   std::vector<const btCollisionObject*> gripper;
-  for (const char* n : {"gripper_body", "left_finger", "right_finger", "left_pad", "right_pad"}) {
-    for (const auto& l : scene.description().links)
-      if (l.name == n) gripper_kg += l.mass_kg;
-    gripper.push_back(scene.robot().collider(n));
-  }
+  for (const char* n : kGripperLinks) gripper.push_back(scene.robot().collider(n));
   const double F = 20.0;
   Vector6d wrench_T = Vector6d::Zero();  // [torque; force] at the tcp, in W
   wrench_T(5) = -F;
@@ -336,10 +340,7 @@ TEST(SensorRig, PadsReadTheGraspedBallAndItsForceDuringTheHoldAndNothingBeforeCo
   // ball, the ball's share coming only through the simulated contacts (the object's mass is that
   // of its tet mesh, a little under the nominal sphere's). Tool down: along +z of the flange frame.
   const GraspScene scene(scenario);
-  double gripper_kg = 0;
-  for (const auto& l : scene.description().links)
-    for (const char* n : {"gripper_body", "left_finger", "right_finger", "left_pad", "right_pad"})
-      if (l.name == n) gripper_kg += l.mass_kg;
+  const double gripper_kg = gripperMassKg(scene);
   const double object_kg = scene.object().totalMass();
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   int n = 0;
