@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "sensors/tactile_block_mask.h"
 #include "sensors/tactile_feature_rows.h"
+#include "sensors/tactile_reference_gain.h"
 #include "sensors/vector_clones.h"
 
 namespace twin {
@@ -118,53 +119,6 @@ void TactileFeatureExtractor::setGainScaledBackground() {
   }
 }
 
-Eigen::Vector3d TactileFeatureExtractor::estimateGain(const std::vector<std::uint8_t>& rgb) {
-  const int W = grid_.width_px, H = grid_.height_px;
-  // The printed dots at rest: a sample on one is dark whatever the gain.
-  const auto dots = markerRestPositionsPx(grid_, optics_);
-  const double clear_px = optics_.marker_radius_mm / grid_.mm_per_px + 1.5;
-  const auto on_a_dot = [&](int u, int v) {
-    for (const auto& d : dots)
-      if ((d - Eigen::Vector2d(u, v)).squaredNorm() < clear_px * clear_px) return true;
-    return false;
-  };
-  Eigen::Vector3d gain;
-  for (int c = 0; c < 3; ++c) {
-    samples_.clear();
-    saturating_gains_.clear();
-    std::size_t all = 0, n = 0, saturated = 0;  // n, saturated: of the samples off the dots and not dead (black)
-    for (int v = 3; v < H; v += 8)
-      for (int u = 3; u < W; u += 8, ++all) {
-        const int i = v * W + u;
-        const std::uint8_t value = rgb[3 * i + c];
-        if (value < 255) samples_.push_back(static_cast<float>(value) * inv_bg_[3 * i + c]);
-        if (value == 0 || on_a_dot(u, v)) continue;
-        ++n;
-        saturated += value == 255;
-        saturating_gains_.push_back(255.f * inv_bg_[3 * i + c]);  // the gain from which it saturates
-      }
-    if (n > 0 && saturated > n / 2) {
-      // A saturated pixel says only that the gain is at least 255 / its background, and the median
-      // is one of them: take the gain at which as many of the background's pixels saturate as did
-      // (its brightest parts first). The dots and dead pixels, dark at any gain, are not counted.
-      auto k = saturating_gains_.begin() + static_cast<std::ptrdiff_t>(saturated - 1);
-      std::nth_element(saturating_gains_.begin(), k, saturating_gains_.end());
-      gain[c] = *k;
-      continue;
-    }
-    // Markers and dead pixels (a few percent of the field) sit in the low tail and saturated pixels
-    // in the high one, above every other: the median ignores both.
-    if (samples_.empty()) {  // nothing but saturated dots: no evidence either way
-      gain[c] = 1.0;
-      continue;
-    }
-    auto mid = samples_.begin() + static_cast<std::ptrdiff_t>(std::min(all / 2, samples_.size() - 1));
-    std::nth_element(samples_.begin(), mid, samples_.end());
-    gain[c] = std::max(1e-3f, *mid);
-  }
-  return gain;
-}
-
 void TactileFeatureExtractor::computeLumaRatio(const std::vector<std::uint8_t>& rgb, const Eigen::Vector3d& gain) {
   const int N = grid_.pixels();
   luma_ratio_.resize(N);
@@ -205,7 +159,7 @@ void TactileFeatureExtractor::setReferenceFrame(const std::vector<std::uint8_t>&
   TWIN_DEMAND(static_cast<int>(raw.size()) == grid_.pixels() * 3, "reference frame size");
   dead_pixels_.learn(raw, grid_.width_px, grid_.height_px);
   const std::vector<std::uint8_t>& rgb = dead_pixels_.corrected(raw);
-  gain_ = estimateGain(rgb);
+  gain_ = estimateReferenceGain(rgb, grid_, optics_, inv_bg_);
   setGainScaledBackground();
   computeLumaRatio(rgb, gain_);
   const auto design = markerRestPositionsPx(grid_, optics_);

@@ -85,7 +85,6 @@ class TactileFeatureExtractor {
   const std::vector<Eigen::Vector2d>& markerRestPx() const { return rest_px_; }
 
  private:
-  Eigen::Vector3d estimateGain(const std::vector<std::uint8_t>& rgb);
   /// gain_bg_ = min(255, gain_ x background), one plane per channel: what the frame is compared with.
   void setGainScaledBackground();
   /// Dark-weighted centroid around `around`; returns the weight sum (0 = nothing found).
@@ -102,8 +101,7 @@ class TactileFeatureExtractor {
   std::vector<double> rest_weight_;
   Eigen::Vector3d gain_ = Eigen::Vector3d::Ones();  // of the reference frame
   // Scratch, sized once.
-  std::vector<float> samples_, diff_, luma_ratio_;
-  std::vector<float> saturating_gains_;  // estimateGain: per sample, the gain from which it saturates
+  std::vector<float> diff_, luma_ratio_;
   std::vector<int> holes_, just_filled_, lit_blocks_;  // lit: contact blocks with photometric data
   std::vector<float> ratio_sums_[3], lit_depth_mm_, lit_depth_padded_;
   std::vector<double> block_means_;  // one row's 3 x 3 means (extract's noise-robust maximum)
