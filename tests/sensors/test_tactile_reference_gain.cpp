@@ -46,14 +46,24 @@ std::vector<std::uint8_t> frameOf(const TactileGrid& g, const TactileOptics& o, 
   return f;
 }
 
+// The default pad's grid, optics and background, with 1 / the background.
+struct DefaultPad {
+  TactileGrid g;
+  TactileOptics o;
+  std::vector<float> bg = makeTactileBackground(g, o), inv_bg;
+  DefaultPad() {
+    for (float b : bg) inv_bg.push_back(1.f / b);
+  }
+};
+
 }  // namespace
 
 TEST(TactileReferenceGain, RecoversTheGainOfDimHealthyAndSaturatingLeds) {
-  TactileGrid g;
-  TactileOptics o;
-  const std::vector<float> bg = makeTactileBackground(g, o);
-  std::vector<float> inv_bg(bg.size());
-  for (std::size_t i = 0; i < bg.size(); ++i) inv_bg[i] = 1.f / bg[i];
+  const DefaultPad pad;
+  const TactileGrid& g = pad.g;
+  const TactileOptics& o = pad.o;
+  const std::vector<float>& bg = pad.bg;
+  const std::vector<float>& inv_bg = pad.inv_bg;
   for (const Eigen::Vector3d& truth : {Eigen::Vector3d(0.4, 1.0, 1.2), Eigen::Vector3d(1.5, 1.5, 1.5), Eigen::Vector3d(2, 2, 2)}) {
     int saturated = 0;
     const Eigen::Vector3d est = estimateReferenceGain(frameOf(g, o, bg, truth, saturated), g, o, inv_bg);
@@ -66,13 +76,10 @@ TEST(TactileReferenceGain, RecoversTheGainOfDimHealthyAndSaturatingLeds) {
 }
 
 TEST(TactileReferenceGain, ABlackChannelHasAlmostNoGain) {
-  TactileGrid g;
-  TactileOptics o;
-  const std::vector<float> bg = makeTactileBackground(g, o);
-  std::vector<float> inv_bg(bg.size());
-  for (std::size_t i = 0; i < bg.size(); ++i) inv_bg[i] = 1.f / bg[i];
+  const DefaultPad pad;
   int saturated = 0;
-  const Eigen::Vector3d est = estimateReferenceGain(frameOf(g, o, bg, {1, 0, 1}, saturated), g, o, inv_bg);
+  const Eigen::Vector3d est =
+      estimateReferenceGain(frameOf(pad.g, pad.o, pad.bg, {1, 0, 1}, saturated), pad.g, pad.o, pad.inv_bg);
   EXPECT_DOUBLE_EQ(est.y(), 1e-3f);
   EXPECT_NEAR(est.x(), 1.0, 0.01);
 }
