@@ -30,7 +30,7 @@ namespace {
 class CameraCostProbe : public StepListener {
  public:
   explicit CameraCostProbe(const SensorRigSettings& settings)
-      : timing_(settings.timing), lights_(settings.lights), object_{settings.object_albedo, settings.object_specular},
+      : timing_(settings.timing), lights_(settings.lights), object_(settings.object_appearance),
         camera_(settings.camera), rng_(Rng(1).substream("camera")) {
     camera_.setPose(settings.camera.X_WC);
   }

@@ -11,9 +11,10 @@ class GraspScene;
 
 class SceneRender {
  public:
-  /// How the object looks (SensorRigSettings::object_albedo, object_specular).
+  /// How the object looks: linear-RGB albedo and specular weight (0 matte, 1 mirror-like
+  /// highlights; from the depth model's specular_threshold, 0.5, it can lose depth).
   struct Appearance {
-    Eigen::Vector3f albedo{0.85f, 0.55f, 0.15f};
+    Eigen::Vector3f albedo{0.85f, 0.55f, 0.15f};  // an orange foam ball
     float specular = 0.05f;
   };
   /// lights: the scene's lights (SensorRigSettings::lights), at most MeshRenderer::kMaxLights.

@@ -54,9 +54,7 @@ SensorRig::~SensorRig() {
 void SensorRig::start(const GraspScene& scene) {
   wrench_ = std::make_unique<SceneWrench>(scene);
   for (int f = 0; f < 2; ++f) pad_inputs_[f] = std::make_unique<PadContactInput>(scene, f, settings_.gelsight.grid);
-  if (camera_)
-    render_ = std::make_unique<SceneRender>(scene, settings_.lights,
-                                            SceneRender::Appearance{settings_.object_albedo, settings_.object_specular});
+  if (camera_) render_ = std::make_unique<SceneRender>(scene, settings_.lights, settings_.object_appearance);
 }
 
 void SensorRig::afterStep(const GraspScene& scene, TimeUs now_us) {

@@ -46,10 +46,8 @@ struct SensorRigSettings {
   bool camera_enabled = true;
   /// The scene's lights as the camera sees them (at most MeshRenderer::kMaxLights), world frame.
   std::vector<sensors::Light> lights = defaultSceneLights();
-  /// How the object looks to the camera: linear-RGB albedo and specular weight (0 matte, 1 mirror-
-  /// like highlights; from the depth model's specular_threshold, 0.5, it can lose depth).
-  Eigen::Vector3f object_albedo{0.85f, 0.55f, 0.15f};  // an orange foam ball
-  float object_specular = 0.05f;
+  /// How the object looks to the camera (sensors.object_appearance).
+  SceneRender::Appearance object_appearance;
 };
 
 /// The default camera pose: about 0.43 m from the default object, looking down at it from the front left.

@@ -74,11 +74,13 @@ SensorRigSettings loadSensorRigSettings(const ConfigNode& n, TimeUs step_us) {
   }
   if (auto a = n.optionalMap("object_appearance")) {
     a->allowOnly({"albedo", "specular"});
-    const std::vector<double> c = a->vector("albedo", 3, {0.85, 0.55, 0.15});
+    SceneRender::Appearance& look = s.object_appearance;
+    const Eigen::Vector3d fallback = look.albedo.cast<double>();
+    const std::vector<double> c = a->vector("albedo", 3, {fallback.x(), fallback.y(), fallback.z()});
     for (double v : c)
       if (!(v >= 0 && v <= 1)) a->fail("albedo", "expected three numbers in [0, 1] (linear RGB)");
-    s.object_albedo = Eigen::Vector3f(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
-    s.object_specular = static_cast<float>(a->numberIn("specular", s.object_specular, 0.0, 1.0));
+    look.albedo = Eigen::Vector3f(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
+    look.specular = static_cast<float>(a->numberIn("specular", look.specular, 0.0, 1.0));
   }
   if (auto t = n.optionalMap("tactile")) s.gelsight = loadGelSightParams(*t);
   if (auto f = n.optionalMap("ft")) {

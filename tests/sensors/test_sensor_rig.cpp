@@ -144,7 +144,7 @@ TEST(SensorRig, CameraFramesFromTheWorkerEqualInlineCapturesAtTheSameTicks) {
   const std::uint64_t seed = 5;
   SensorRig rig(settings, seed, rec);
   rig.start(scene);
-  SceneRender inline_render(scene, settings.lights, {settings.object_albedo, settings.object_specular});
+  SceneRender inline_render(scene, settings.lights, settings.object_appearance);
   sensors::RgbdCamera inline_camera(settings.camera);
   Rng inline_rng = Rng(seed).substream("camera");
   std::vector<CameraFrameMsg> expected;
@@ -402,8 +402,8 @@ TEST(SensorRig, AGlossyObjectShowsHighlightsAndLosesDepthWhereTheMatteOneDoesNot
           .map("sensors"),
       500);
   HomeScene home;
-  SceneRender matte_render(home.scene, glossy.lights, {}), glossy_render(home.scene, glossy.lights,
-                                                                        {glossy.object_albedo, glossy.object_specular});
+  SceneRender matte_render(home.scene, glossy.lights, {});
+  SceneRender glossy_render(home.scene, glossy.lights, glossy.object_appearance);
   EXPECT_FLOAT_EQ(glossy_render.objectMesh().specular, 0.9f);
   EXPECT_FLOAT_EQ(glossy_render.objectMesh().albedo.z(), 0.9f);
   EXPECT_FLOAT_EQ(matte_render.objectMesh().specular, 0.05f);
