@@ -122,6 +122,10 @@ btCollisionShape* RobotMultibody::Impl::makeShape(const LinkDescription& l, cons
       }
     }
     if (g.type != GeometryDescription::Type::kSphere) s->setMargin(margin);
+    // A hull caches its bounding box, margin included, when its last point is added: with Bullet's
+    // default margin (4 cm) then, not this one. Without recomputing it every mesh collider's box
+    // stayed 4 cm too large on each side.
+    if (auto* hull = dynamic_cast<btConvexHullShape*>(s)) hull->recalcLocalAabb();
     parts.emplace_back(s, X_LCl.inverse() * g.X_LG);
   }
   if (parts.size() == 1 && isNearIdentity(parts[0].second)) return parts[0].first;

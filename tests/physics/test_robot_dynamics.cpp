@@ -44,6 +44,32 @@ class RobotDynamicsTest : public ::testing::Test {
   Vector6d pose_ = (Vector6d() << 0.3, -1.9, 1.7, -1.37, -1.57, 0.2).finished();
 };
 
+// Every collider's bounding box is its shape's plus the configured margin (0.5 mm), not Bullet's
+// default 4 cm: a convex hull caches its box when its points are added, before the margin is set,
+// and until 2026-12-25 the mesh colliders (gripper body, fingers, pads) kept 4 cm boxes, which cost
+// the default grasp 14 % of its run time in wasted contact candidates (its trace was the same).
+TEST_F(RobotDynamicsTest, ColliderBoundingBoxesCarryTheConfiguredMarginOnly) {
+  World w({0, 0, -9.81});
+  RobotMultibody mb(robot_, w.world, Eigen::Isometry3d::Identity());
+  btTransform identity;
+  identity.setIdentity();
+  for (const char* link : {"left_pad", "right_pad", "left_finger", "right_finger"}) {  // the mesh colliders
+    const btCollisionObject* c = mb.collider(link);
+    ASSERT_NE(c, nullptr) << link;
+    btVector3 lo, hi;
+    c->getCollisionShape()->getAabb(identity, lo, hi);
+    const btVector3 size = hi - lo;
+    std::printf("%s: collider box %.4f x %.4f x %.4f m\n", link, size.x(), size.y(), size.z());
+    // The pad is 20.75 x 4.5 x 25.25 mm (assets/robots/meshes/pad.obj), the finger 23 mm at most
+    // across: nothing here is 8 cm thick, as a 4 cm margin on each side makes it.
+    EXPECT_LT(size[size.minAxis()], 0.03) << link;
+  }
+  btVector3 lo, hi;
+  mb.collider("left_pad")->getCollisionShape()->getAabb(identity, lo, hi);
+  // Its 4.5 mm thickness plus the margin, which Bullet counts twice in a hull's box: measured 6.5 mm.
+  EXPECT_LT(hi.y() - lo.y(), 0.0045 + 4 * 0.0005 + 1e-4);
+}
+
 TEST_F(RobotDynamicsTest, MultibodyPosesMatchKinematics) {
   World w(Eigen::Vector3d(0, 0, -9.81));
   const Eigen::Isometry3d X_WB = Eigen::Translation3d(0.1, 0.2, 0.7) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ());
