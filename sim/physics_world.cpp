@@ -202,8 +202,8 @@ std::vector<NodeContact> PhysicsWorld::nodeContacts() const {
   return out;
 }
 
-std::vector<RigidContact> PhysicsWorld::rigidContacts() const {
-  std::vector<RigidContact> out;
+void PhysicsWorld::rigidContacts(std::vector<RigidContact>& out) const {
+  out.clear();
   btDispatcher* dispatcher = world_->getDispatcher();
   const double h = solverStepSeconds();
   for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
@@ -224,7 +224,6 @@ std::vector<RigidContact> PhysicsWorld::rigidContacts() const {
       out.push_back(c);
     }
   }
-  return out;
 }
 
 void PhysicsWorld::adoptMultiBody(btMultiBody* body) { parts_->multibodies.emplace_back(body); }

@@ -57,8 +57,9 @@ class PhysicsWorld {
   /// The force is the node's contact velocity change times its mass over h.
   std::vector<NodeContact> nodeContacts() const;
   /// Contacts between rigid and multibody colliders resolved in the last solver step (the last
-  /// substep), each with the force on its first body: the solver's impulses over that step.
-  std::vector<RigidContact> rigidContacts() const;
+  /// substep), each with the force on its first body: the solver's impulses over that step. Fills
+  /// `out` (cleared first), so that a caller on the physics tick can keep its storage.
+  void rigidContacts(std::vector<RigidContact>& out) const;
   btDeformableMultiBodyDynamicsWorld& bullet() { return *world_; }
   /// Takes ownership of a multibody built elsewhere (robot, probes) so it is deleted with the world.
   void adoptMultiBody(btMultiBody* body);

@@ -56,7 +56,8 @@ FlangeWrench SceneWrench::measure(const GraspScene& scene, TimeUs now_us) {
   // gripper's own parts are internal to what the sensor carries and cancel, so they are skipped.
   for (const auto& c : scene.world().nodeContacts())
     if (belowTheFlange(c.collider)) forces_.push_back({scene.object().nodePosition(c.node), -c.force_W});
-  for (const auto& c : scene.world().rigidContacts()) {
+  scene.world().rigidContacts(rigid_);
+  for (const auto& c : rigid_) {
     const bool a = belowTheFlange(c.a), b = belowTheFlange(c.b);
     if (a && !b) forces_.push_back({c.point_on_a_W, c.force_on_a_W});
     if (b && !a) forces_.push_back({c.point_on_b_W, -c.force_on_a_W});

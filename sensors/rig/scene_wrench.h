@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/time.h"
+#include "sim/rigid_contacts.h"
 
 class btCollisionObject;
 
@@ -52,6 +53,7 @@ class SceneWrench {
   std::vector<Part> parts_;
   std::vector<const btCollisionObject*> colliders_;  // of the gripper's parts
   std::vector<PointForceW> forces_;  // this call's, kept to reuse its storage
+  std::vector<RigidContact> rigid_;  // this call's rigid contacts, likewise
   TimeUs last_us_ = -1;
   double dt_s_ = 0;
 };

@@ -226,6 +226,7 @@ TEST(SensorRig, WristSensorFeelsTheTablePushingOnTheFingers) {
   Vector6d wrench_T = Vector6d::Zero();  // [torque; force] at the tcp, in W
   wrench_T(5) = -F;
   Eigen::Vector3d table_on_gripper_W = Eigen::Vector3d::Zero();
+  std::vector<RigidContact> contacts;
   int steps = 0;
   while (scene.world().time() < 600'000) {
     const Vector6d q = scene.robot().armPositions(), qd = scene.robot().armVelocities();
@@ -234,7 +235,8 @@ TEST(SensorRig, WristSensorFeelsTheTablePushingOnTheFingers) {
     scene.world().step();
     rig.afterStep(scene, scene.world().time());
     if (scene.world().time() <= 400'000) continue;
-    for (const RigidContact& c : scene.world().rigidContacts()) {
+    scene.world().rigidContacts(contacts);
+    for (const RigidContact& c : contacts) {
       const bool a = std::count(gripper.begin(), gripper.end(), c.a) > 0, b = std::count(gripper.begin(), gripper.end(), c.b) > 0;
       if (a && c.b == scene.table()) table_on_gripper_W += c.force_on_a_W;
       if (b && c.a == scene.table()) table_on_gripper_W -= c.force_on_a_W;
