@@ -17,28 +17,13 @@
 #include "sim/episode.h"
 #include "sim/grasp_scene.h"
 #include "sim/scripted_grasp.h"
+#include "tests/sensors/recording_sink.h"
 
 using namespace twin;
 
 namespace {
 
 const std::string kDefault = std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml";
-
-struct Recorder : MessageSink {
-  struct Wrench { WrenchMsg m; TimeUs delivered; };
-  struct Tactile { TactileMsg m; TimeUs delivered; };
-  struct Frame { CameraFrameMsg m; TimeUs delivered; };
-  std::vector<Wrench> wrenches;
-  std::vector<Tactile> tactile;
-  std::vector<Frame> frames;
-  void onWrench(const WrenchMsg& m, TimeUs d) override { wrenches.push_back({m, d}); }
-  void onTactile(const TactileMsg& m, TimeUs d) override {
-    TactileMsg light = m;
-    light.rgb.clear();  // keep the derived signals only
-    tactile.push_back({light, d});
-  }
-  void onCameraFrame(const CameraFrameMsg& m, TimeUs d) override { frames.push_back({m, d}); }
-};
 
 /// Fraction of colour samples that differ by more than 40 levels: sensor noise (about 2.4 levels
 /// RMS) essentially never does, a moved object does.
