@@ -1,8 +1,9 @@
 #include "sensors/camera_config.h"
 
-#include <sstream>
-
 #include <cmath>
+#include <iomanip>
+#include <optional>
+#include <sstream>
 
 #include "sensors/mesh_renderer.h"
 
@@ -39,6 +40,8 @@ CameraSettings loadCameraSettings(const ConfigNode& node) {
   const double hfov = node.numberIn("hfov_deg", 87.0, 10.0, 150.0);
   s.intrinsics = d435iIntrinsics(width, height, hfov);
   if (auto k = node.optionalMap("intrinsics")) {
+    // Calibrated intrinsics replace the FOV model's fx and fy: a FOV given beside them would be ignored.
+    if (node.has("hfov_deg")) node.fail("hfov_deg", "give either 'hfov_deg' or 'intrinsics', not both");
     k->allowOnly({"fx", "fy", "cx", "cy"});
     s.intrinsics.fx = k->numberIn("fx", 1.0, 1e5);
     s.intrinsics.fy = k->numberIn("fy", 1.0, 1e5);
@@ -63,12 +66,14 @@ CameraSettings loadCameraSettings(const ConfigNode& node) {
   if (s.far_m <= s.near_m) node.fail("far_m", "must exceed near_m");
 
   if (auto d = node.optionalMap("depth")) {
-    d->allowOnly({"enabled", "hfov_deg", "baseline_m", "subpixel", "max_disparity_px", "min_range_m", "max_range_m",
+    if (d->has("hfov_deg"))  // accepted until 2026-12-25, when the stereo focal length became the image's fx
+      d->fail("hfov_deg", "is no longer a key: the stereo focal length is the image's fx (camera.hfov_deg or "
+                          "camera.intrinsics.fx)");
+    d->allowOnly({"enabled", "baseline_m", "subpixel", "max_disparity_px", "min_range_m", "max_range_m",
                   "stereo_occlusion", "edge_discontinuity", "edge_band_px", "dark_return_lo", "dark_return_hi",
                   "specular_threshold", "specular_mirror_deg", "specular_grazing_deg"});
     auto& m = s.depth;
     m.enabled = d->boolean("enabled", m.enabled);
-    m.hfov_deg = d->numberIn("hfov_deg", m.hfov_deg, 10.0, 150.0);
     m.baseline_m = d->numberIn("baseline_m", m.baseline_m, 0.001, 1.0);
     m.subpixel = d->numberIn("subpixel", m.subpixel, 0.0, 1.0);
     m.max_disparity_px = d->numberIn("max_disparity_px", m.max_disparity_px, 1.0, 1024.0);
@@ -90,7 +95,25 @@ CameraSettings loadCameraSettings(const ConfigNode& node) {
     m.specular_threshold = d->numberIn("specular_threshold", m.specular_threshold, 0.0, 1.0);
     m.specular_mirror_deg = d->numberIn("specular_mirror_deg", m.specular_mirror_deg, 0.0, 90.0);
     m.specular_grazing_deg = d->numberIn("specular_grazing_deg", m.specular_grazing_deg, 0.0, 90.0);
-    if (m.min_range_m > 0 && m.max_range_m <= m.min_range_m) d->fail("max_range_m", "must exceed min_range_m");
+    if (m.specular_mirror_deg >= m.specular_grazing_deg) {  // else every specular pixel is invalid
+      std::ostringstream msg;
+      msg << "specular_mirror_deg (" << m.specular_mirror_deg << ") must be below specular_grazing_deg ("
+          << m.specular_grazing_deg << ")";
+      d->fail(d->has("specular_grazing_deg") ? "specular_grazing_deg" : "specular_mirror_deg", msg.str());
+    }
+  }
+  // The range window against the minimum range in effect, given or derived from the image's fx
+  // (a long calibrated fx alone can push it past max_range_m): else no pixel has depth.
+  const double min_range = minRange_m(s);
+  if (s.depth.max_range_m <= min_range) {
+    std::ostringstream msg;
+    msg << std::setprecision(4) << "the depth range is empty: max_range_m (" << s.depth.max_range_m << " m) must exceed the minimum range, "
+        << min_range << " m"
+        << (s.depth.min_range_m > 0 ? " (min_range_m)" : " (fx * baseline_m / max_disparity_px)");
+    const std::optional<ConfigNode> d = node.optionalMap("depth");
+    if (d && d->has("max_range_m")) d->fail("max_range_m", msg.str());
+    if (d && d->has("min_range_m")) d->fail("min_range_m", msg.str());
+    node.fail(node.has("intrinsics") ? "intrinsics" : "depth", msg.str());
   }
   if (auto c = node.optionalMap("rgb")) {
     c->allowOnly({"enabled", "exposure", "light_scale", "illuminant_K", "white_balance_K", "glare", "read_noise",

@@ -80,9 +80,7 @@ CameraIntrinsics d435iIntrinsics(int width_px, int height_px, double hfov_deg) {
   return K;
 }
 
-double stereoFocalPx(const CameraSettings& s) {
-  return d435iFocalPx(s.intrinsics.width_px, s.intrinsics.height_px, s.depth.hfov_deg);
-}
+double stereoFocalPx(const CameraSettings& s) { return s.intrinsics.fx; }
 
 double depthNoiseRms_m(double z_m, const CameraSettings& s) {
   return z_m * z_m * s.depth.subpixel / (stereoFocalPx(s) * s.depth.baseline_m);
@@ -92,6 +90,8 @@ double minRange_m(const CameraSettings& s) {
   if (s.depth.min_range_m > 0) return s.depth.min_range_m;
   return stereoFocalPx(s) * s.depth.baseline_m / s.depth.max_disparity_px;
 }
+
+float linearLuminance(const Eigen::Vector3f& rgb) { return 0.2126f * rgb.x() + 0.7152f * rgb.y() + 0.0722f * rgb.z(); }
 
 Eigen::Vector3f blackbodyRgb(double kelvin) {
   const double t = std::clamp(kelvin, 1000.0, 40000.0) / 100.0;
@@ -122,10 +122,12 @@ D435iModel::D435iModel(const CameraSettings& settings) : settings_(settings) {
   // RGB noise as a lookup: output level for (input level, noise quantile). sigma^2 = read^2 + shot*L
   // in linear units, carried through the sRGB curve by a central difference (which also tapers
   // the noise at black and at saturation). 256 equiprobable quantiles (out to 2.9 sigma) are
-  // plenty for 8-bit output and keep the table at 64 KiB, so a channel costs one byte load.
+  // plenty for 8-bit output and keep the table at 64 KiB, so a channel costs one byte load. Level
+  // 255 is the renderer's clip: light at or above full scale, which the sensor clips after its
+  // noise too, so it stays flat 255 (a blown highlight has no noise).
   const auto& c = settings_.rgb;
-  rgb_lut_.resize(256 * 256);
-  for (int v = 0; v < 256; ++v) {
+  rgb_lut_.assign(256 * 256, 255);
+  for (int v = 0; v < 255; ++v) {
     const double L = decodeSrgb(v / 255.0);
     const double sigma = std::sqrt(c.read_noise * c.read_noise + c.shot_noise * L);
     const double sigma_dn = 0.5 * (encodeSrgb(L + sigma) - encodeSrgb(std::max(L - sigma, 0.0))) * 255.0;
@@ -141,9 +143,12 @@ ImagingParams D435iModel::imagingParams() const {
   const auto& c = settings_.rgb;
   ImagingParams p;
   p.light_scale = static_cast<float>(c.light_scale);
-  // A camera balanced for white_balance_K divides by that colour; light of illuminant_K then
-  // comes out tinted by their ratio (warmer light than assumed: reddish).
-  const Eigen::Vector3f wb = blackbodyRgb(c.illuminant_K).cwiseQuotient(blackbodyRgb(c.white_balance_K));
+  // A light's intensity is its luminance, whatever its colour: illuminant_K's colour at unit
+  // luminance. The camera is balanced so that white under white_balance_K's light of unit luminance
+  // reads white: it divides by that light's colour. A mismatch tints (warmer light than assumed:
+  // reddish) without brightening; equal temperatures give exactly (1, 1, 1).
+  const auto unitLuminance = [](const Eigen::Vector3f& rgb) { return rgb / linearLuminance(rgb); };
+  const Eigen::Vector3f wb = unitLuminance(blackbodyRgb(c.illuminant_K)).cwiseQuotient(unitLuminance(blackbodyRgb(c.white_balance_K)));
   p.gain_rgb = wb * static_cast<float>(c.exposure);
   p.glare = static_cast<float>(c.glare);
   return p;

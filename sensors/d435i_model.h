@@ -35,11 +35,10 @@ namespace twin::sensors {
 
 struct DepthModelSettings {
   bool enabled = true;                 ///< false: depth = true depth quantised, no noise, no invalids except no-hit
-  double hfov_deg = 87.0;              ///< stereo imagers' horizontal FOV over their 1280 columns (D435i: 87 deg)
   double baseline_m = 0.050;           ///< left-right imager baseline (D435i: 50 mm)
   double subpixel = 0.08;              ///< subpixel accuracy s of the disparity search (typ. 0.05-0.1)
   double max_disparity_px = 126;       ///< disparity search range; sets the minimum range f*B/126
-  double min_range_m = 0;              ///< 0 = derived: f*B/max_disparity (0.28 m at 1280 px, 0.13 m at 640 px)
+  double min_range_m = 0;              ///< 0 = derived: f*B/max_disparity (0.27 m at 1280 x 720, 0.161 m at 640 x 480)
   double max_range_m = 6.0;            ///< farther returns are dropped
   bool stereo_occlusion = true;        ///< invalidate points the right imager cannot see
   double edge_discontinuity = 0.03;    ///< relative depth jump (dZ/Z) between neighbours that marks an edge
@@ -87,8 +86,9 @@ double d435iFocalPx(int width_px, int height_px, double hfov_deg = 87.0);
 /// depth modes; any size is accepted.
 CameraIntrinsics d435iIntrinsics(int width_px, int height_px, double hfov_deg = 87.0);
 
-/// Stereo focal length in pixels used by the noise and occlusion models: that of the stereo imagers
-/// at the output width (the output is the depth stream).
+/// Stereo focal length in pixels used by the noise, minimum-range and occlusion models: the output
+/// image's fx. The output is the depth stream, whose disparities are counted in its own pixels, so
+/// a calibrated `intrinsics.fx` moves the occlusion bands and the noise with the image.
 double stereoFocalPx(const CameraSettings& s);
 /// The depth noise model: RMS = Z^2 * s / (f * B), metres.
 double depthNoiseRms_m(double z_m, const CameraSettings& s);
@@ -99,6 +99,8 @@ double minRange_m(const CameraSettings& s);
 const std::vector<float>& depthNoiseQuantiles();
 /// Linear RGB (green = 1) of a black body at `kelvin`, from Tanner Helland's fit (1000-40000 K).
 Eigen::Vector3f blackbodyRgb(double kelvin);
+/// Rec. 709 luminance Y of a linear RGB colour.
+float linearLuminance(const Eigen::Vector3f& rgb);
 
 class D435iModel {
  public:

@@ -72,31 +72,41 @@ TEST(CameraDepth, NoiseGrowsAsTheSquareOfTheDistance) {
               far_sd, far_rms, far_sd / near_sd);
   EXPECT_NEAR(far_rms / near_rms, 6.25, 1e-9);
   // The image holds whole millimetres: rounding adds a variance of 1/12 mm^2 to the model's
-  // (0.759 -> 0.812 mm at 0.4 m), so the ratio of the sds is 5.85 rather than 6.25.
+  // (0.633 -> 0.696 mm at 0.4 m, 3.955 -> 3.966 mm at 1.0 m), so the ratio of the sds is 5.70
+  // rather than 6.25.
   const double near_q = std::sqrt(near_rms * near_rms + 1.0 / 12), far_q = std::sqrt(far_rms * far_rms + 1.0 / 12);
   EXPECT_NEAR(near_sd, near_q, 0.1 * near_q);
   EXPECT_NEAR(far_sd, far_q, 0.1 * far_q);
   EXPECT_NEAR(far_sd / near_sd, far_q / near_q, 0.1 * far_q / near_q);
 }
 
+// The right imager, 50 mm to the right, does not see the leftmost f*B/Z columns of the image: 40.5 px
+// at 0.5 m with the mode's 404.6 px, 60 px with a calibrated fx of 600 px (disparities are counted
+// in the output's pixels, so the band follows the image's fx).
 TEST(CameraDepth, MidGreyPlaneHasNoInvalidPixelsBeyondTheLeftBand) {
   CameraSettings s;
-  RgbdCamera cam(s, sharedContext());
   RenderScene scene = frontLitScene();
   scene.meshes.push_back(square(1, 0.5, 2.0, 0.5f));
   Rng rng(2);
-  const CameraFrameMsg f = cam.capture(scene, 0, rng);
-  // The right imager, 50 mm to the right, does not see the leftmost f*B/Z columns (33.7 px here).
-  const double band_px = stereoFocalPx(s) * s.depth.baseline_m / 0.5;
-  int invalid_outside = 0, valid_inside = 0;
-  for (int v = 0; v < 480; ++v)
-    for (int u = 0; u < 640; ++u) {
-      const bool invalid = f.depth_mm[static_cast<std::size_t>(v) * 640 + u] == 0;
-      if (u >= band_px + 1 && invalid) ++invalid_outside;
-      if (u <= band_px - 1 && !invalid) ++valid_inside;
-    }
-  EXPECT_EQ(invalid_outside, 0);
-  EXPECT_EQ(valid_inside, 0);
+  for (const double fx : {s.intrinsics.fx, 600.0}) {
+    s.intrinsics.fx = s.intrinsics.fy = fx;
+    EXPECT_EQ(stereoFocalPx(s), fx);
+    RgbdCamera cam(s, sharedContext());
+    const CameraFrameMsg f = cam.capture(scene, 0, rng);
+    const double band_px = fx * s.depth.baseline_m / 0.5;
+    int invalid_outside = 0, valid_inside = 0;
+    for (int v = 0; v < 480; ++v)
+      for (int u = 0; u < 640; ++u) {
+        const bool invalid = f.depth_mm[static_cast<std::size_t>(v) * 640 + u] == 0;
+        if (u >= band_px + 1 && invalid) ++invalid_outside;
+        if (u <= band_px - 1 && !invalid) ++valid_inside;
+      }
+    EXPECT_EQ(invalid_outside, 0) << "fx " << fx;
+    EXPECT_EQ(valid_inside, 0) << "fx " << fx;
+    // The noise too: RMS = Z^2 s / (f B) with the image's f (1.03 and 0.73 mm with the rounding).
+    const double rms_mm = 0.25 * 0.08 / (fx * 0.05) * 1000, with_rounding = std::sqrt(rms_mm * rms_mm + 1.0 / 12);
+    EXPECT_NEAR(depthStats(f.depth_mm).sd_mm, with_rounding, 0.05 * with_rounding) << "fx " << fx;
+  }
   // Without the stereo geometry there is nothing left to invalidate on this plane.
   s.depth.stereo_occlusion = false;
   RgbdCamera flat(s, sharedContext());
@@ -122,7 +132,7 @@ TEST(CameraDepth, OcclusionEdgeLeavesAnInvalidBandOnTheFarSurface) {
       right = u;
     }
   ASSERT_GT(left, 100);
-  // Band left of the occluder: f*B*(1/0.4 - 1/0.8) = 21.1 px.
+  // Band left of the occluder: f*B*(1/0.4 - 1/0.8) = 25.3 px.
   const double expected = stereoFocalPx(s) * s.depth.baseline_m * (1 / 0.4 - 1 / 0.8);
   int band = 0;
   for (int u = left - 1; u >= 0 && f.depth_mm[row + u] == 0; --u) ++band;
@@ -169,13 +179,71 @@ TEST(CameraDepth, RangeLimitsInvalidate) {
   s.depth.max_range_m = 2.0;
   RgbdCamera cam(s, sharedContext());
   Rng rng(5);
-  EXPECT_NEAR(minRange_m(s), 404.6 * 0.05 / 126, 0.001);
-  for (double z : {0.1, 3.0}) {
+  EXPECT_NEAR(minRange_m(s), 404.6 * 0.05 / 126, 0.001);  // 0.1606 m
+  // Planes just inside and just outside each limit: all pixels valid, or none.
+  for (double z : {0.15, 0.17, 1.95, 2.05}) {
     RenderScene scene = frontLitScene();
     scene.meshes.push_back(square(1, z, 10.0, 0.5f));
     const CameraFrameMsg f = cam.capture(scene, 0, rng);
-    EXPECT_EQ(std::count(f.depth_mm.begin(), f.depth_mm.end(), 0), 640 * 480) << "plane at " << z << " m";
+    const bool inside = z > 0.1606 && z < 2.0;
+    EXPECT_EQ(std::count(f.depth_mm.begin(), f.depth_mm.end(), 0), inside ? 0 : 640 * 480) << "plane at " << z << " m";
   }
+}
+
+// The weak-return dropout is a ramp, not a threshold: a grey plane whose IR return lies between
+// dark_return_lo and dark_return_hi loses the fraction (hi - return) / (hi - lo) of its pixels, at
+// random. Measured in the image's centre, where the plane faces the camera (|cos i| > 0.99).
+TEST(CameraDepth, WeakReturnLosesTheRampsFractionOfPixels) {
+  CameraSettings s;
+  s.depth.stereo_occlusion = false;
+  RgbdCamera cam(s, sharedContext());
+  Rng rng(9);
+  for (const float albedo : {0.045f, 0.055f, 0.07f}) {
+    RenderScene scene = frontLitScene();
+    scene.meshes.push_back(square(1, 0.5, 2.0, albedo));
+    const CameraFrameMsg f = cam.capture(scene, 0, rng);
+    int lost = 0, n = 0;
+    for (int v = 200; v < 280; ++v)
+      for (int u = 280; u < 360; ++u, ++n) lost += f.depth_mm[static_cast<std::size_t>(v) * 640 + u] == 0;
+    const double ret = std::round(albedo * 255) / 255;  // albedo and cos i are stored as bytes
+    const double expected = (s.depth.dark_return_hi - ret) / (s.depth.dark_return_hi - s.depth.dark_return_lo);
+    std::printf("albedo %.3f: lost %.3f of the centre's pixels (ramp %.3f)\n", albedo, lost / double(n), expected);
+    EXPECT_NEAR(lost / double(n), expected, 0.04) << "albedo " << albedo;  // 6400 pixels: sd of the fraction < 0.007
+  }
+}
+
+// The specular rule alone: a bright glossy plane (IR return 1.0 * (1 - 0.6) = 0.4, far above the
+// dark ramp) loses its depth where the view meets it within 12 deg of its normal, keeps it between
+// 12 and 70 deg, and keeps it everywhere once its specular weight is below the threshold.
+TEST(CameraDepth, SpecularRuleRemovesTheMirrorSpotOnly) {
+  CameraSettings s;
+  s.depth.stereo_occlusion = false;
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 0.5, 2.0, 1.0f));
+  scene.meshes[0].specular = 0.6f;
+  const double f_px = stereoFocalPx(s);
+  const auto count = [&](const CameraFrameMsg& f, double lo_deg, double hi_deg) {
+    int valid = 0, n = 0;  // over the pixels whose view ray meets the plane at lo..hi deg
+    for (int v = 0; v < 480; ++v)
+      for (int u = 0; u < 640; ++u) {
+        const double deg = std::atan(std::hypot(u - 319.5, v - 239.5) / f_px) * 180 / M_PI;
+        if (deg < lo_deg || deg > hi_deg) continue;
+        ++n;
+        valid += f.depth_mm[static_cast<std::size_t>(v) * 640 + u] != 0;
+      }
+    return std::make_pair(valid, n);
+  };
+  RgbdCamera glossy(s, sharedContext());
+  Rng rng(10);
+  const CameraFrameMsg f = glossy.capture(scene, 0, rng);
+  const auto spot = count(f, 0, 11.5), ring = count(f, 12.5, 40);
+  ASSERT_GT(spot.second, 1000);
+  EXPECT_EQ(spot.first, 0);
+  EXPECT_EQ(ring.first, ring.second);
+  s.depth.specular_threshold = 0.7;  // the plane's 0.6 is below it now
+  RgbdCamera tolerant(s, sharedContext());
+  const CameraFrameMsg g = tolerant.capture(scene, 0, rng);
+  EXPECT_EQ(std::count(g.depth_mm.begin(), g.depth_mm.end(), 0), 0);
 }
 
 TEST(CameraNoise, SameSeedSameImagesDifferentSeedDifferentNoise) {

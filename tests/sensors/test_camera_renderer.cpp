@@ -244,4 +244,14 @@ rgb: {light_scale: 0.4, illuminant_K: 4000}
   // Only the low threshold given, above the default high one: the message blames the key written.
   expectError("depth: {dark_return_lo: 0.1}", "field 'depth.dark_return_lo'");
   expectError("depth: {dark_return_lo: 0.1}", "dark_return_hi (0.08, the default) must exceed dark_return_lo (0.1)");
+  // A FOV beside calibrated intrinsics would be ignored; the stereo FOV key is gone (the image's fx).
+  expectError("hfov_deg: 80\nintrinsics: {fx: 615, fy: 615, cx: 319.5, cy: 239.5}", "field 'hfov_deg'");
+  expectError("depth: {hfov_deg: 87}", "the stereo focal length is the image's fx");
+  // Settings under which no pixel could ever have depth, or every specular one loses it.
+  expectError("depth: {max_range_m: 0.1}", "field 'depth.max_range_m': the depth range is empty");
+  expectError("depth: {max_range_m: 0.1}", "0.1606");  // 404.6 px * 0.05 m / 126 px
+  expectError("depth: {min_range_m: 7}", "field 'depth.min_range_m'");
+  expectError("intrinsics: {fx: 20000, fy: 20000, cx: 319.5, cy: 239.5}", "field 'intrinsics'");
+  expectError("depth: {specular_grazing_deg: 5}", "field 'depth.specular_grazing_deg': specular_mirror_deg (12) must be "
+                                                  "below specular_grazing_deg (5)");
 }

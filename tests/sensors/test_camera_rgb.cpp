@@ -171,30 +171,98 @@ TEST(CameraRgb, SensorNoiseFollowsReadPlusShotModel) {
   EXPECT_EQ(std::count(g.rgb.begin(), g.rgb.end(), g.rgb[0]), static_cast<long>(g.rgb.size()));
 }
 
-TEST(CameraRgb, WarmIlluminantAgainstDaylightBalanceTintsRed) {
+// A 3000 K light under a camera balanced for 6500 K tints the image red, at the same brightness:
+// a light's intensity is its luminance. Measured on a dark grey square, whose linear signal stays
+// far below full scale in every channel (a clipped red channel would hide the ratio). Tanner
+// Helland's black-body fit gives sRGB (255, 177.2, 109.9) at 3000 K and (255, 254.1, 250.1) at
+// 6500 K: linear (2.269, 1, 0.353) and (1.008, 1, 0.965), so the camera's linear R/B is
+// (2.269 / 1.008) / (0.353 / 0.965) = 6.15.
+TEST(CameraRgb, WarmIlluminantAgainstDaylightBalanceTintsRedAtTheSameLuminance) {
   RenderScene scene = frontLitScene();
-  scene.meshes.push_back(square(1, 0.6, 2.0, 0.5f));
-  CameraSettings s;
-  s.rgb.illuminant_K = 3000;
-  RgbdCamera warm(s, sharedContext());
-  Rng rng(7);
-  const auto red_over_blue = [](const CameraFrameMsg& f) {
-    double r = 0, b = 0;
-    for (std::size_t i = 0; i < f.rgb.size(); i += 3) {
-      r += f.rgb[i];
-      b += f.rgb[i + 2];
-    }
-    return r / b;
+  scene.meshes.push_back(square(1, 0.6, 2.0, 0.1f));
+  const auto linearMeans = [&](const CameraSettings& s, std::uint64_t seed) {
+    RgbdCamera cam(s, sharedContext());
+    Rng rng(seed);
+    const CameraFrameMsg f = cam.capture(scene, 0, rng);
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < f.rgb.size(); i += 3)
+      for (int c = 0; c < 3; ++c) sum[c] += decodeSrgb(f.rgb[i + c] / 255.0);
+    return Eigen::Vector3d(sum / static_cast<double>(f.rgb.size() / 3));
   };
-  const double rb = red_over_blue(warm.capture(scene, 0, rng));
-  std::printf("3000 K light, 6500 K balance: R/B = %.3f\n", rb);
-  EXPECT_NEAR(rb, 2.0, 0.1);  // docs/sensors.md: 2.0 on grey (measured 2.02)
-  // Balanced for the light it is under, the camera sees grey as grey again.
+  const auto luminance = [](const Eigen::Vector3d& c) { return 0.2126 * c.x() + 0.7152 * c.y() + 0.0722 * c.z(); };
+  CameraSettings s;
+  const Eigen::Vector3d daylight = linearMeans(s, 7);
+  s.rgb.illuminant_K = 3000;
+  const Eigen::Vector3d warm = linearMeans(s, 7);
+  std::printf("3000 K light, 6500 K balance: linear R/B %.3f (6.15 expected), luminance %.4f (daylight %.4f), "
+              "red %.3f\n", warm.x() / warm.z(), luminance(warm), luminance(daylight), warm.x());
+  ASSERT_LT(warm.maxCoeff(), 0.5);  // nothing near full scale
+  EXPECT_NEAR(warm.x() / warm.z(), 6.15, 0.15);
+  EXPECT_NEAR(luminance(warm), luminance(daylight), 0.02 * luminance(daylight));
+  EXPECT_NEAR(daylight.x() / daylight.z(), 1.0, 0.03);
+  // Balanced for the light it is under, the camera sees grey as grey again, as bright as before.
   s.rgb.white_balance_K = 3000;
-  RgbdCamera balanced(s, sharedContext());
-  Rng rng2(7);
-  EXPECT_NEAR(red_over_blue(balanced.capture(scene, 0, rng2)), 1.0, 0.02);
+  const Eigen::Vector3d balanced = linearMeans(s, 7);
+  EXPECT_NEAR(balanced.x() / balanced.z(), 1.0, 0.03);
+  EXPECT_NEAR(luminance(balanced), luminance(daylight), 0.02 * luminance(daylight));
   const Eigen::Vector3f neutral = blackbodyRgb(6500);
-  EXPECT_NEAR(neutral.x(), 1.0f, 0.05f);
-  EXPECT_NEAR(neutral.z(), 1.0f, 0.05f);
+  EXPECT_NEAR(neutral.x(), 1.008f, 0.002f);
+  EXPECT_NEAR(neutral.z(), 0.965f, 0.002f);
+}
+
+// rgb.glare weights a broad specular lobe (docs/sensors.md "Shading"): a shiny object's highlight
+// spreads over its lit side and clips; the light does not spill onto neighbouring pixels (veiling
+// glare in the lens is not modelled), and matte surfaces never change.
+TEST(CameraRgb, GlareBrightensTheShinySurfaceOnly) {
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 0.8, 2.0, 0.3f));  // matte background
+  scene.meshes.push_back(uvSphere(2, 0.1, {0, 0, 0.5}, 48, 96));
+  scene.meshes[1].albedo = Eigen::Vector3f::Constant(0.3f);
+  const auto capture = [&](double glare, float specular, std::vector<float>* truth_depth) {
+    CameraSettings s;
+    s.rgb.glare = glare;
+    scene.meshes[1].specular = specular;
+    RgbdCamera cam(s, sharedContext());
+    Rng rng(12);
+    CameraFrameMsg f = cam.capture(scene, 0, rng);
+    if (truth_depth) *truth_depth = cam.groundTruth().depth_m;
+    return f.rgb;
+  };
+  std::vector<float> depth;
+  const auto shiny0 = capture(0.0, 0.6f, &depth), shiny2 = capture(2.0, 0.6f, nullptr);
+  std::size_t ball = 0, brighter = 0, background_changed = 0;
+  for (std::size_t p = 0; p < depth.size(); ++p) {
+    const bool on_ball = depth[p] > 0 && depth[p] < 0.7f;
+    int sum0 = 0, sum2 = 0;
+    for (int c = 0; c < 3; ++c) sum0 += shiny0[3 * p + c], sum2 += shiny2[3 * p + c];
+    if (on_ball) {
+      ++ball;
+      brighter += sum2 > sum0 + 30;  // 10 levels a channel: far beyond the noise
+    } else {
+      background_changed += sum2 != sum0;
+    }
+  }
+  std::printf("glare 2 against 0: %zu of %zu ball pixels brighter, %zu background pixels changed\n", brighter, ball,
+              background_changed);
+  ASSERT_GT(ball, 5000u);
+  EXPECT_GT(brighter, ball / 2);
+  EXPECT_EQ(background_changed, 0u);
+  EXPECT_TRUE(capture(0.0, 0.0f, nullptr) == capture(2.0, 0.0f, nullptr));  // a matte ball: no lobe at all
+}
+
+// Light at or above full scale clips in the sensor after its noise: a blown-out square reads flat
+// 255 in every channel, while one just below full scale keeps its noise.
+TEST(CameraRgb, SaturatedPixelsAreFlatFullScale) {
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 0.6, 2.0, 0.8f));
+  CameraSettings s;
+  s.rgb.exposure = 4.0;  // linear 0.8 * 1.15 * 4, far above 1
+  RgbdCamera blown(s, sharedContext());
+  Rng rng(13);
+  const CameraFrameMsg f = blown.capture(scene, 0, rng);
+  EXPECT_EQ(std::count(f.rgb.begin(), f.rgb.end(), 255), static_cast<long>(f.rgb.size()));
+  s.rgb.exposure = 0.9;  // linear about 0.83: noisy
+  RgbdCamera bright(s, sharedContext());
+  const CameraFrameMsg g = bright.capture(scene, 0, rng);
+  EXPECT_LT(std::count(g.rgb.begin(), g.rgb.end(), g.rgb[0]), static_cast<long>(g.rgb.size() / 4));
 }
