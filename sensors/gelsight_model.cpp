@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "sensors/image_noise.h"
+#include "sensors/tactile_force_calibration.h"
 #include "sensors/vector_clones.h"
 #include "sensors/winkler_gel.h"
 
@@ -60,7 +61,10 @@ void pressedSlopesRow(const float* __restrict depth, const float* __restrict sx,
 
 TactilePipelineParams resolvedPipeline(const GelSightParams& p) {
   TactilePipelineParams q = p.pipeline;
-  if (q.normal_force_k_N_per_mm3 <= 0) q.normal_force_k_N_per_mm3 = defaultNormalForceK(p.gel);
+  // k not given: E / t is the thin layer's exact constant; an elastic gel is calibrated on presses.
+  if (q.normal_force_k_N_per_mm3 <= 0)
+    q.normal_force_k_N_per_mm3 = p.gel.contact_model == GelContactModel::kThinLayer ? defaultNormalForceK(p.gel)
+                                                                                      : fitElasticNormalForceK(p);
   q.depth_offset_mm = p.degradation.recalibration_depth_offset_mm;
   return q;
 }

@@ -134,6 +134,8 @@ class GelSightModel {
   void setDegradation(const TactileDegradation& d);
   /// Sets the pipeline's k_gel, e.g. from calibrateNormalForce.
   void setNormalForceK(double k_N_per_mm3) { features_.params().normal_force_k_N_per_mm3 = k_N_per_mm3; }
+  /// The pipeline's k_gel in use (N/mm^3): given, E / t, or fitted (tactile_force_calibration.h).
+  double normalForceK() { return features_.params().normal_force_k_N_per_mm3; }
 
   const GelSightParams& params() const { return params_; }
   const TactileDiagnostics& diagnostics() const { return diag_; }

@@ -44,7 +44,9 @@ struct TactilePipelineParams {
   double marker_search_radius_mm = 0.9;  ///< markers displaced further are reported lost
   double slip_abs_tol_mm = 0.04;         ///< a marker deviates when its rigid-fit residual exceeds
   double slip_rel_tol = 0.25;            ///< max(abs_tol, rel_tol * rms displacement)
-  double normal_force_k_N_per_mm3 = 0;  ///< 0 = the gel's E / t (0.2 MPa / 4 mm = 0.05 for Shore 00-55)
+  /// 0 = the thin layer's E / t (0.2 MPa / 4 mm = 0.05 for Shore 00-55), or on an elastic gel the
+  /// k fitted to calibration presses (tactile_force_calibration.h)
+  double normal_force_k_N_per_mm3 = 0;
   double depth_offset_mm = 0;            ///< reference-plane error of the depth calibration
 };
 

@@ -39,4 +39,6 @@ output:
 sensors:
   tactile:
     gel: {contact_model: elastic_layer}
+    # The k of the calibration presses (docs/sensors.md, "Gel contact models"); left out, the pad
+    # fits it itself at start-up (0.0939). Kept so that this scenario's documented runs stand.
     pipeline: {normal_force_k_N_per_mm3: 0.094}

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "sensors/gelsight_model.h"
 #include "sensors/tactile_config.h"
+#include "sensors/tactile_force_calibration.h"
 
 using namespace twin;
 
@@ -187,24 +188,36 @@ TEST(GelSightElastic, MarkersStickWhereTheSolvedPressureHoldsTheShear) {
   EXPECT_GE(lagging, 2);
 }
 
-TEST(GelSightElastic, CalibratedPipelineReadsTheLayersLoad) {
-  // The pipeline's force is k times its depth integral; k = E / t is the thin layer's. On the
-  // elastic layer a k fitted to presses of known load (one sphere) reads another sphere's loads.
-  GelSightModel pad(padWith(GelContactModel::kElasticLayer), Rng(19));
-  TimeUs t = 0;
-  std::vector<NormalForceSample> samples;
-  for (double F : {0.2, 0.5, 1.0, 1.5}) {
-    pad.sense(t += 33'000, sphereUnderLoad(10.0, F, 0.0, 0.0));
-    samples.push_back({pad.diagnostics().indentation_integral_mm3, F});
+// The pipeline's force is k times its depth integral; k = E / t is the thin layer's and is wrong on
+// an elastic gel (about half the layer's load, 3.7 times the half-space's in the grasp). With no k
+// given, an elastic pad fits its own to presses of a 10 mm sphere under known loads
+// (tactile_force_calibration.h); that k must read another sphere's loads, off the centre. The
+// half-space's 1 / r sink reaches beyond the field, so its imaged volume is not proportional to the
+// load: the layer is read within 10 % at 0.3-1.2 N, the half-space at 0.8-1.2 N (at 0.3 N it reads
+// about half: measured 0.47).
+TEST(GelSightElastic, SelfCalibratedPipelineReadsAnotherSpheresLoad) {
+  for (const GelContactModel model : {GelContactModel::kElasticLayer, GelContactModel::kHalfSpace}) {
+    const GelSightParams p = padWith(model);
+    ASSERT_EQ(p.pipeline.normal_force_k_N_per_mm3, 0.0);
+    GelSightModel pad(p, Rng(19));
+    const double k = pad.normalForceK();
+    std::printf("%s: fitted k %.4f N/mm^3 (E / t = %.4f)\n", model == GelContactModel::kHalfSpace ? "half-space" : "layer",
+                k, defaultNormalForceK(p.gel));
+    EXPECT_EQ(k, fitElasticNormalForceK(p));  // the same parameters, the same k
+    EXPECT_GT(std::abs(k / defaultNormalForceK(p.gel) - 1), 0.3);  // not E / t
+    TimeUs t = 0;
+    for (double F : {0.3, 0.8, 1.2}) {
+      const TactileMsg m = pad.sense(t += 33'000, sphereUnderLoad(20.0, F, 1.0, 0.5));
+      std::printf("  R 20 mm under %.1f N: estimate %.3f N (%+.1f %%)\n", F, m.normal_force_estimate_N,
+                  100 * (m.normal_force_estimate_N / F - 1));
+      if (model == GelContactModel::kElasticLayer || F > 0.5) {
+        EXPECT_NEAR(m.normal_force_estimate_N / F, 1.0, 0.10) << F;
+      }
+    }
   }
-  const double k = calibrateNormalForce(samples);
-  std::printf("layer: calibrated k %.4f N/mm^3 (E / t = %.4f)\n", k, defaultNormalForceK(pad.params().gel));
-  pad.setNormalForceK(k);
-  for (double F : {0.3, 0.8, 1.2}) {
-    const TactileMsg m = pad.sense(t += 33'000, sphereUnderLoad(20.0, F, 1.0, 0.5));
-    std::printf("  R 20 mm under %.1f N: estimate %.3f N (%+.1f %%)\n", F, m.normal_force_estimate_N, 100 * (m.normal_force_estimate_N / F - 1));
-    EXPECT_NEAR(m.normal_force_estimate_N / F, 1.0, 0.10) << F;
-  }
+  // The thin layer keeps E / t, its exact constant.
+  GelSightModel thin(GelSightParams{}, Rng(19));
+  EXPECT_EQ(thin.normalForceK(), defaultNormalForceK(GelSightParams{}.gel));
 }
 
 TEST(GelSightElastic, NoContactIsTheBackground) {
