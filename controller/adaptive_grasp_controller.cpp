@@ -239,14 +239,17 @@ ControlCommand AdaptiveGraspController::update(TimeUs now_us, const SensorInbox&
   ingest(inbox);
   runFusion(now_us);
 
-  // Measured squeeze: the pads' mean normal-force estimate, or the finger motors without pads.
+  // Measured squeeze: the pads' mean normal-force estimate, or the finger motors without pads (or
+  // when the pads touch but neither can read depth: a dead LED channel).
   if (flags_.use_gelsight) {
     double f = 0;
-    int n = 0;
+    int n = 0, touching = 0;
     for (int k = 0; k < 2; ++k) {
-      if (has_pad_[k] && pad_msg_[k].in_contact) f += pad_msg_[k].normal_force_estimate_N, ++n;
+      if (!has_pad_[k] || !pad_msg_[k].in_contact) continue;
+      ++touching;
+      if (pad_msg_[k].depth_valid) f += pad_msg_[k].normal_force_estimate_N, ++n;
     }
-    diag_.f_measured_N = n > 0 ? f / n : 0.0;
+    diag_.f_measured_N = n > 0 ? f / n : (touching > 0 ? gripper_force_N_ : 0.0);
   } else {
     diag_.f_measured_N = gripper_force_N_;
   }

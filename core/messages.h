@@ -45,6 +45,10 @@ struct TactileMsg {
   Eigen::Vector2d contact_centroid_mm = Eigen::Vector2d::Zero();
   double normal_force_estimate_N = 0;     ///< from indentation, calibrated offline against force
   double max_indentation_mm = 0;
+  /// False when the pipeline cannot invert the image's shading into depth (an LED channel too dim
+  /// to carry the shading over the noise, sensors/tactile_features.h): normal_force_estimate_N and
+  /// max_indentation_mm are then 0 and mean nothing; contact, area, centroid and markers still hold.
+  bool depth_valid = true;
   Eigen::Vector2d mean_shear_mm = Eigen::Vector2d::Zero();  ///< mean marker displacement in the contact
   double slip_indicator = 0;              ///< 0 = stuck; grows with partial/gross slip of markers
   std::vector<Eigen::Vector4f> markers;   ///< (u_px, v_px, du_px, dv_px) per marker

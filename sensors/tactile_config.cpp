@@ -102,7 +102,7 @@ GelSightParams loadGelSightParams(const ConfigNode& node) {
   }
   if (const auto n = node.optionalMap("pipeline")) {
     n->allowOnly({"contact_threshold_dn", "min_contact_area_mm2", "dark_ratio", "marker_search_radius_mm",
-                  "slip_abs_tol_mm", "slip_rel_tol", "normal_force_k_N_per_mm3"});
+                  "slip_abs_tol_mm", "slip_rel_tol", "normal_force_k_N_per_mm3", "min_channel_gain"});
     TactilePipelineParams& q = p.pipeline;
     q.contact_threshold_dn = n->numberIn("contact_threshold_dn", q.contact_threshold_dn, 0.0, 765.0);
     q.min_contact_area_mm2 = n->numberIn("min_contact_area_mm2", q.min_contact_area_mm2, 0.0, 1e4);
@@ -111,6 +111,7 @@ GelSightParams loadGelSightParams(const ConfigNode& node) {
     q.slip_abs_tol_mm = n->numberIn("slip_abs_tol_mm", q.slip_abs_tol_mm, 0.0, 10.0);
     q.slip_rel_tol = n->numberIn("slip_rel_tol", q.slip_rel_tol, 0.0, 10.0);
     q.normal_force_k_N_per_mm3 = n->numberIn("normal_force_k_N_per_mm3", q.normal_force_k_N_per_mm3, 0.0, 1e3);
+    q.min_channel_gain = n->numberIn("min_channel_gain", q.min_channel_gain, 0.0, 1.0);
   }
   if (const auto n = node.optionalMap("degradation")) {
     n->allowOnly({"led_intensity", "gel_sensitivity", "worn_patches", "worn_patch_radius_mm", "worn_patch_sensitivity",

@@ -316,8 +316,10 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
     dmax = maxOf(block_means_.data(), n, dmax);
   }
   diag.indentation_integral_mm3 = integral * block_area_mm2;
-  msg.max_indentation_mm = msg.in_contact ? dmax : 0.0;
-  msg.normal_force_estimate_N = msg.in_contact ? params_.normal_force_k_N_per_mm3 * diag.indentation_integral_mm3 : 0.0;
+  msg.depth_valid = gain.minCoeff() >= params_.min_channel_gain;
+  const bool depth = msg.in_contact && msg.depth_valid;
+  msg.max_indentation_mm = depth ? dmax : 0.0;
+  msg.normal_force_estimate_N = depth ? params_.normal_force_k_N_per_mm3 * diag.indentation_integral_mm3 : 0.0;
 
   // Markers.
   msg.markers.resize(rest_px_.size());

@@ -16,7 +16,8 @@
 //   exactly (an ideal calibration); its errors come from noise, the omitted specular term,
 //   clipping, and degradation it was not recalibrated for;
 // - normal force: k_gel * integral of depth over the mask (N, with k in N/mm^3), k from
-//   calibrateNormalForce or the default E / t;
+//   calibrateNormalForce or the default E / t; none (depth_valid false) when an LED channel's
+//   reference gain is below min_channel_gain;
 // - markers: dark-weighted centroid in a window around each rest position (rest positions tracked
 //   in the reference frame); in-contact markers give the mean shear and the slip indicator.
 // The marker-free background B is what a real pipeline gets by inpainting the markers out of its
@@ -48,6 +49,11 @@ struct TactilePipelineParams {
   /// k fitted to calibration presses (tactile_force_calibration.h)
   double normal_force_k_N_per_mm3 = 0;
   double depth_offset_mm = 0;            ///< reference-plane error of the depth calibration
+  /// A channel whose reference gain is below this carries too little light to invert (a dead or
+  /// nearly dead LED: the noise then is the shading): no depth or force (TactileMsg::depth_valid).
+  /// Measured in the default grasp, LED red at 0.5, 0.3, 0.2, 0.1, 0.05, 0 of nominal: 2.02, 2.03,
+  /// 2.04, 2.11, 2.56 and 36 N against the healthy 2.02 N.
+  double min_channel_gain = 0.1;
 };
 
 /// Intermediate results, for tests, calibration and the evaluator's plots.

@@ -60,11 +60,13 @@ void EpisodeDump::onTactile(const TactileMsg& m, TimeUs delivered_us) {
   char centroid[64] = ",";
   if (m.in_contact)
     std::snprintf(centroid, sizeof centroid, "%.4g,%.4g", m.contact_centroid_mm.x(), m.contact_centroid_mm.y());
+  // Nor, when the image could not be inverted into depth (depth_valid), a force or an indentation.
+  char depth[64] = ",";
+  if (m.depth_valid) std::snprintf(depth, sizeof depth, "%.4g,%.4g", m.normal_force_estimate_N, m.max_indentation_mm);
   char line[448];
-  std::snprintf(line, sizeof line, "%.6f,%.6f,%d,%d,%.4g,%s,%.4g,%.4g,%.4g,%.4g,%.4g,%s,%.9g\n", toSeconds(m.capture_us),
-                toSeconds(delivered_us), f, m.in_contact ? 1 : 0, m.contact_area_mm2, centroid, m.normal_force_estimate_N,
-                m.max_indentation_mm, m.mean_shear_mm.x(), m.mean_shear_mm.y(), m.slip_indicator, file.c_str(),
-                m.mm_per_px);
+  std::snprintf(line, sizeof line, "%.6f,%.6f,%d,%d,%.4g,%s,%s,%.4g,%.4g,%.4g,%s,%.9g\n", toSeconds(m.capture_us),
+                toSeconds(delivered_us), f, m.in_contact ? 1 : 0, m.contact_area_mm2, centroid, depth,
+                m.mean_shear_mm.x(), m.mean_shear_mm.y(), m.slip_indicator, file.c_str(), m.mm_per_px);
   tactile_csv_ << line;
   if (m.normal_force_estimate_N > strongest_force_N_[f]) {
     strongest_force_N_[f] = m.normal_force_estimate_N;

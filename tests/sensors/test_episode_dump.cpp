@@ -46,23 +46,29 @@ std::vector<std::string> lines(const fs::path& file) {
 
 }  // namespace
 
-TEST(EpisodeDump, TactileRowsLeaveTheCentroidEmptyWithoutContact) {
+TEST(EpisodeDump, TactileRowsLeaveTheCentroidEmptyWithoutContactAndTheDepthWithoutDepth) {
   const fs::path dir = fs::path(::testing::TempDir()) / "twin_episode_dump";
   fs::remove_all(dir);
   {
     EpisodeDump dump(dir.string());
     dump.onTactile(padFrame(0, 17000, false), 29000);
     dump.onTactile(padFrame(1, 50000, true), 62000);
+    TactileMsg dark = padFrame(0, 50000, true);  // a dead LED channel: contact, but no depth or force
+    dark.depth_valid = false;
+    dark.normal_force_estimate_N = dark.max_indentation_mm = 0;
+    dump.onTactile(dark, 62000);
     dump.finish();
   }
   const std::vector<std::string> rows = lines(dir / "tactile.csv");
-  ASSERT_EQ(rows.size(), 3u);
+  ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0],
             "capture_s,delivered_s,finger,in_contact,contact_area_mm2,centroid_x_mm,centroid_y_mm,"
             "normal_force_estimate_N,max_indentation_mm,shear_x_mm,shear_y_mm,slip_indicator,file,mm_per_px");
   // (0, 0) would be a contact at the field's centre: without contact the two cells are empty.
   EXPECT_EQ(rows[1], "0.017000,0.029000,0,0,0,,,0,0,0,0,0,tactile/left_0000_t000.0170s.png,0.0625");
   EXPECT_EQ(rows[2], "0.050000,0.062000,1,1,12.5,1.5,-2.25,0.8,0.4,0,0,0,tactile/right_0000_t000.0500s.png,0.0625");
+  // A 0 N force would read as a pad that touches without pressing: the two cells are empty.
+  EXPECT_EQ(rows[3], "0.050000,0.062000,0,1,12.5,1.5,-2.25,,,0,0,0,tactile/left_0001_t000.0500s.png,0.0625");
   EXPECT_TRUE(fs::exists(dir / "tactile" / "left_0000_t000.0170s.png"));
   EXPECT_TRUE(fs::exists(dir / "tactile" / "right_0000_t000.0500s.png"));
   fs::remove_all(dir);

@@ -97,6 +97,36 @@ TEST(GelSightDegradation, LedsThatSaturateTheCameraGiveNoFalseContact) {
   }
 }
 
+// One LED channel dimmed: down to a tenth of its light the pipeline still inverts the shading (the
+// depth within 0.1 mm of the healthy pad's); below min_channel_gain (0.1) the channel is noise, and
+// the pipeline says it has no depth (until 2026-12-25 a dark red LED read 36 N and 6.9 mm in the
+// grasp, on a 4 mm gel), while the contact is still seen.
+TEST(GelSightDegradation, ADeadLedChannelLeavesContactButNoDepth) {
+  GelSightModel healthy(GelSightParams{}, Rng(2));
+  const TactileMsg h = healthy.sense(0, sphere(10, 0.6));
+  ASSERT_TRUE(h.depth_valid);
+  for (const double red : {0.2, 0.05, 0.0}) {
+    TactileDegradation d;
+    d.led_intensity = Eigen::Vector3d(red, 1, 1);
+    GelSightModel pad(withDegradation(d), Rng(2));
+    EXPECT_FALSE(pad.sense(0, {}).in_contact) << red;
+    const TactileMsg m = pad.sense(33'000, sphere(10, 0.6));
+    std::printf("red LED at %.2f: gain %.3f, in contact %d, depth valid %d, depth %.3f mm (healthy %.3f), area %.1f mm2 "
+                "(%.1f)\n", red, pad.diagnostics().gain.x(), m.in_contact, m.depth_valid, m.max_indentation_mm,
+                h.max_indentation_mm, m.contact_area_mm2, h.contact_area_mm2);
+    EXPECT_TRUE(m.in_contact) << red;
+    EXPECT_NEAR(m.contact_area_mm2, h.contact_area_mm2, 0.25 * h.contact_area_mm2) << red;
+    if (red >= 0.1) {
+      EXPECT_TRUE(m.depth_valid) << red;
+      EXPECT_NEAR(m.max_indentation_mm, h.max_indentation_mm, 0.1) << red;
+    } else {
+      EXPECT_FALSE(m.depth_valid) << red;
+      EXPECT_EQ(m.max_indentation_mm, 0.0) << red;
+      EXPECT_EQ(m.normal_force_estimate_N, 0.0) << red;
+    }
+  }
+}
+
 TEST(GelSightDegradation, GelWearLowersSensitivityAndForce) {
   GelSightModel healthy(GelSightParams{}, Rng(3));
   TactileDegradation d;
