@@ -161,10 +161,45 @@ void TactileFeatureExtractor::setReferenceFrame(const std::vector<std::uint8_t>&
   const std::vector<std::uint8_t>& rgb = dead_pixels_.corrected(raw);
   gain_ = estimateReferenceGain(rgb, grid_, optics_, inv_bg_);
   setGainScaledBackground();
+  // The blocks where gain x background misses the reference frame by more than a quarter of the
+  // contact threshold: a blurred image's dots spread past the blocks that markValidBlocks sets
+  // aside. On a sharp pad none do (8-bit rounding leaves at most 6 of the threshold's 48).
+  reference_rgb_ = rgb;
+  blockPass(rgb, gain_);
+  model_miss_blocks_.clear();
+  for (int k = 0; k < static_cast<int>(diff_.size()); ++k)
+    if (valid_[k] && diff_[k] > 0.25f * blockThresholdSum()) model_miss_blocks_.push_back(k);
   computeLumaRatio(rgb, gain_);
   const auto design = markerRestPositionsPx(grid_, optics_);
   rest_px_ = design;
   for (std::size_t m = 0; m < design.size(); ++m) rest_weight_[m] = trackMarker(design[m], rest_px_[m]);
+}
+
+void TactileFeatureExtractor::blockPass(const std::vector<std::uint8_t>& rgb, const Eigen::Vector3d& gain) {
+  const int W = grid_.width_px, H = grid_.height_px, B = kBlock, bw = W / B, bh = H / B, nb = bw * bh;
+  diff_.assign(nb, 0.f);
+  const float ig[3] = {static_cast<float>(1.0 / gain[0]), static_cast<float>(1.0 / gain[1]), static_cast<float>(1.0 / gain[2])};
+  const float dark = static_cast<float>(params_.dark_ratio);
+  // One pass over the pixels, accumulated per 2 x 2 block; blocks with a dark pixel, and their
+  // neighbours, carry no photometric data (markValidBlocks). The ratios to the background that the
+  // depth inversion needs are summed later, for contact blocks only.
+  dark_.assign(nb, 0);
+  // Per pixel, then per block (tactile_feature_rows.h). The luma ratio is kept for the marker tracker.
+  luma_ratio_.resize(grid_.pixels());
+  for (int v = 0; v < bh * B; ++v) {
+    const std::size_t row = static_cast<std::size_t>(v) * W;
+    const FeatureRowInput in{&rgb[3 * row], {&gain_bg_[0][row], &gain_bg_[1][row], &gain_bg_[2][row]}, &inv_luma_[row]};
+    featureRow(in, ig, dark, bw, &luma_ratio_[row], &diff_[(v / B) * bw], &dark_[(v / B) * bw]);
+  }
+  // Columns and rows outside the whole blocks are not in the pass; the tracker may still read them.
+  if (bw * B < W || bh * B < H) computeLumaRatio(rgb, gain);
+  valid_.resize(nb);
+  markValidBlocks(dark_.data(), bw, bh, mask_scratch_, valid_.data());
+}
+
+float TactileFeatureExtractor::blockThresholdSum() const {
+  // The threshold is on a block's mean pixel difference (summed over channels): here on its sum.
+  return static_cast<float>(params_.contact_threshold_dn) * static_cast<float>(kBlock * kBlock);
 }
 
 void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag) {
@@ -177,29 +212,21 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
   diag.block_px = B;
   diag.blocks_w = bw;
   diag.blocks_h = bh;
-  diff_.assign(nb, 0.f);
+  blockPass(rgb, gain);
   const float ig[3] = {static_cast<float>(1.0 / gain[0]), static_cast<float>(1.0 / gain[1]), static_cast<float>(1.0 / gain[2])};
-  const float dark = static_cast<float>(params_.dark_ratio);
-
-  // One pass over the pixels, accumulated per 2 x 2 block; blocks with a dark pixel, and their
-  // neighbours, carry no photometric data (markValidBlocks). The ratios to the background that the
-  // depth inversion needs are summed later, for contact blocks only.
-  dark_.assign(nb, 0);
-  // Per pixel, then per block (tactile_feature_rows.h). The luma ratio is kept for the marker tracker.
-  const int Wb = bw * B;
-  luma_ratio_.resize(grid_.pixels());
-  for (int v = 0; v < bh * B; ++v) {
-    const std::size_t row = static_cast<std::size_t>(v) * W;
-    const FeatureRowInput in{&rgb[3 * row], {&gain_bg_[0][row], &gain_bg_[1][row], &gain_bg_[2][row]}, &inv_luma_[row]};
-    featureRow(in, ig, dark, bw, &luma_ratio_[row], &diff_[(v / B) * bw], &dark_[(v / B) * bw]);
-  }
-  // Columns and rows outside the whole blocks are not in the pass; the tracker may still read them.
-  if (Wb < W || bh * B < H) computeLumaRatio(rgb, gain);
-  valid_.resize(nb);
-  markValidBlocks(dark_.data(), bw, bh, mask_scratch_, valid_.data());
   std::vector<std::uint8_t>& mask = diag.mask_blocks;
-  // The threshold is on a block's mean pixel difference (summed over channels): here on its sum.
-  const float thr_sum = static_cast<float>(params_.contact_threshold_dn) * static_cast<float>(B * B);
+  const float thr_sum = blockThresholdSum();
+  // Where the background model misses the reference frame (blurred dots' halos), a block must also
+  // differ from the reference frame itself: the pad at rest is then never contact.
+  const std::size_t ref_row = static_cast<std::size_t>(W) * 3;
+  for (const int k : model_miss_blocks_) {
+    if (!valid_[k] || !(diff_[k] > thr_sum)) continue;
+    const std::size_t p0 = (static_cast<std::size_t>(k / bw) * B * W + static_cast<std::size_t>(k % bw) * B) * 3;
+    int sum = 0;
+    for (const std::size_t p : {p0, p0 + ref_row})
+      for (std::size_t i = p; i < p + 3 * B; ++i) sum += std::abs(int(rgb[i]) - int(reference_rgb_[i]));
+    if (!(static_cast<float>(sum) > thr_sum)) diff_[k] = 0.f;
+  }
   contactMaskFromBlocks(diff_.data(), valid_.data(), bw, bh, thr_sum, mask_scratch_, mask);
 
   // Photometric depth inversion per contact block: the blocks' ratio sums gathered first, then

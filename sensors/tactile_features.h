@@ -9,7 +9,9 @@
 // - contact mask: on 2 x 2 pixel blocks, mean over the block of sum_c |I_c - gain_c B_c| (DN) above a
 //   threshold; blocks with marker or dead pixels (luma ratio below dark_ratio), and their 4 neighbours, are excluded and
 //   take the majority of the valid blocks around their hole (one hole per marker); an opening with a
-//   3 x 3 cross (5 blocks) then removes isolated noise blocks;
+//   3 x 3 cross (5 blocks) then removes isolated noise blocks. Where gain x B misses the reference
+//   frame itself (a blurred pad's dots spread beyond the blocks set aside), a block must also differ
+//   from the reference frame by the threshold, so the pad at rest reads no contact;
 // - depth: photometric inversion of the render model's shading (tactile_render.h) without the
 //   specular term, per block: with g_c = ratio_c * S_flat, v = L^-1 g = att * (kd n + (0, 0, ka / s)),
 //   |n| = 1 gives a quadratic in att, and d = r0 (1 - att^-1/2). The pipeline knows the optics
@@ -98,6 +100,10 @@ class TactileFeatureExtractor {
   /// Dark-weighted centroid around `around`; returns the weight sum (0 = nothing found).
   /// luma_ratio_ = per-pixel luma / (gain-scaled background luma), of the frame being processed.
   void computeLumaRatio(const std::vector<std::uint8_t>& rgb, const Eigen::Vector3d& gain);
+  /// diff_, dark_, valid_ and luma_ratio_ of a frame against gain x background (one pixel pass).
+  void blockPass(const std::vector<std::uint8_t>& rgb, const Eigen::Vector3d& gain);
+  /// The contact threshold on a block's summed difference (DN).
+  float blockThresholdSum() const;
   double trackMarker(const Eigen::Vector2d& around, Eigen::Vector2d& centre) const;
 
   TactileGrid grid_;
@@ -119,6 +125,8 @@ class TactileFeatureExtractor {
   std::vector<int> row_begin_, row_end_;  // each block row's span of contact blocks (extract)
   BlockMaskScratch mask_scratch_;
   DeadPixelMap dead_pixels_;  // learned from the reference frame; extract works on corrected frames
+  std::vector<std::uint8_t> reference_rgb_;  // the reference frame, corrected
+  std::vector<int> model_miss_blocks_;  // where gain x background misses it (setReferenceFrame)
 };
 
 }  // namespace twin

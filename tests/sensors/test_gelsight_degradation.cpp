@@ -189,7 +189,10 @@ TEST(GelSightDegradation, BlurSoftensMarkersAndEdges) {
 // 73 mm^2 at 3 px, and a press's mean shear is diluted by the markers outside it (0.03-0.05 mm for
 // 0.2). A known limit of this pipeline, documented in docs/sensors.md; this test says so until it
 // is lifted.
-TEST(GelSightDegradation, BlurOfOnePixelKeepsTheSignalsAndWiderBlurIsReadAsContactAtTheDots) {
+// Blur spreads the dots beyond the blocks the pipeline sets aside for them; it reads them as
+// contact no more, since there a block must also differ from the blurred reference frame (until
+// 2026-12-25, from 1.5 px the pad at rest read contact: 73 mm^2 at 3 px).
+TEST(GelSightDegradation, BlurKeepsThePadAtRestFreeOfContactAndThePressFound) {
   TactileContactInput press = sphere(10, 0.6);
   press.shear_G_mm.assign(press.vertices_G_mm.size(), Eigen::Vector2f(0.2f, 0.0f));
   const auto run = [&](double blur_px) {
@@ -203,16 +206,21 @@ TEST(GelSightDegradation, BlurOfOnePixelKeepsTheSignalsAndWiderBlurIsReadAsConta
                 pressed.diagnostics().markers_in_contact, pressed.diagnostics().markers_lost);
     return std::make_pair(rest, std::make_pair(m, pressed.diagnostics()));
   };
-  const auto sharp = run(0.0), one = run(1.0), three = run(3.0);
+  const auto sharp = run(0.0), one = run(1.0);
   EXPECT_FALSE(one.first.in_contact);
   EXPECT_NEAR(one.second.first.contact_area_mm2, sharp.second.first.contact_area_mm2, 0.05 * sharp.second.first.contact_area_mm2);
   EXPECT_NEAR(one.second.first.mean_shear_mm.x(), 0.2, 0.02);
   EXPECT_GE(one.second.second.markers_in_contact, 6);
   EXPECT_EQ(one.second.second.markers_lost, 0);
-  // The known limit at 3 px.
-  EXPECT_TRUE(three.first.in_contact);
-  EXPECT_GT(three.first.contact_area_mm2, 30.0);
-  EXPECT_LT(three.second.first.mean_shear_mm.x(), 0.1);
+  // Wider blur: never contact at rest; the press found, its area grown by what the blur smears.
+  for (const double blur : {3.0, 6.0, 10.0}) {
+    const auto b = run(blur);
+    EXPECT_FALSE(b.first.in_contact) << blur;
+    EXPECT_EQ(b.first.contact_area_mm2, 0.0) << blur;
+    EXPECT_TRUE(b.second.first.in_contact) << blur;
+    EXPECT_GT(b.second.first.contact_area_mm2, 0.8 * sharp.second.first.contact_area_mm2) << blur;
+    EXPECT_LT(b.second.first.contact_area_mm2, 1.6 * sharp.second.first.contact_area_mm2) << blur;
+  }
 }
 
 // Dead pixels are learned from the reference frame and corrected from their neighbours before the
