@@ -170,8 +170,13 @@ void EngineeredTactileEncoder::encode(const TactileInputs& inputs, Eigen::Ref<Ei
     // spreads markers outward) and tangential (curl-like: torsional slip) components.
     const double mpp = m->mm_per_px > 0 ? m->mm_per_px : 0.0;
     const double cx = 0.5 * m->width_px, cy = 0.5 * m->height_px;
+    // Over the markers the pipeline found: a lost one's zero displacement is not the gel's.
     double sum = 0, mx = 0, div = 0, curl = 0, moved = 0;
-    for (const Eigen::Vector4f& k : m->markers) {
+    std::size_t tracked = 0;
+    for (std::size_t i = 0; i < m->markers.size(); ++i) {
+      if (i < m->marker_lost.size() && m->marker_lost[i]) continue;
+      ++tracked;
+      const Eigen::Vector4f& k = m->markers[i];
       const double du = k(2) * mpp, dv = k(3) * mpp;
       const double d = std::sqrt(du * du + dv * dv);
       sum += d, mx = std::max(mx, d);
@@ -179,7 +184,7 @@ void EngineeredTactileEncoder::encode(const TactileInputs& inputs, Eigen::Ref<Ei
       const double rx = k(0) - cx, ry = k(1) - cy, r = std::sqrt(rx * rx + ry * ry);
       if (r > 1e-6) div += (rx * du + ry * dv) / r, curl += (rx * dv - ry * du) / r;
     }
-    const double nm = static_cast<double>(std::max<std::size_t>(1, m->markers.size()));
+    const double nm = static_cast<double>(std::max<std::size_t>(1, tracked));
     c[9] = sum / nm, c[10] = mx, c[11] = div / nm, c[12] = curl / nm, c[15] = moved / nm;
     // Image brightness and contrast (a sparse sample of the pad image).
     const std::size_t n = m->rgb.size();

@@ -52,6 +52,9 @@ struct TactileMsg {
   Eigen::Vector2d mean_shear_mm = Eigen::Vector2d::Zero();  ///< mean marker displacement in the contact
   double slip_indicator = 0;              ///< 0 = stuck; grows with partial/gross slip of markers
   std::vector<Eigen::Vector4f> markers;   ///< (u_px, v_px, du_px, dv_px) per marker
+  /// Per marker, 1 = not found near its rest position (further than the pipeline's search radius,
+  /// 0.9 mm by default, or hidden): its (du, dv) is then 0 and says nothing about the gel.
+  std::vector<std::uint8_t> marker_lost;
 };
 
 /// Pinhole intrinsics of a camera (pixels).

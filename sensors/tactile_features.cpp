@@ -350,6 +350,7 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
 
   // Markers.
   msg.markers.resize(rest_px_.size());
+  msg.marker_lost.assign(rest_px_.size(), 0);
   std::vector<Eigen::Vector2d> p_in, d_in;  // rest positions and displacements (mm) of in-contact markers
   p_in.reserve(rest_px_.size());
   d_in.reserve(rest_px_.size());
@@ -360,6 +361,7 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
     const bool lost = !(w > 0.3 * rest_weight_[m]) || rest_weight_[m] <= 0;
     if (lost) {
       ++diag.markers_lost;
+      msg.marker_lost[m] = 1;
       c = rest_px_[m];
     }
     const Eigen::Vector2d d = c - rest_px_[m];

@@ -76,6 +76,25 @@ TEST(TactileEncoder, Has64DimsFromPadsAndFtAndIsDeterministic) {
   EXPECT_EQ(b.tail(32).cwiseAbs().maxCoeff(), 0.0);  // no F/T feedback: zero half
 }
 
+// The marker-field moments are over the markers the pipeline found: one it lost (its displacement
+// reported as 0) neither dilutes the mean nor counts as unmoved.
+TEST(TactileEncoder, MarkerMomentsLeaveLostMarkersOut) {
+  TactileMsg p0 = pad(0, 1.0);
+  p0.markers = {Eigen::Vector4f(100, 80, 10.0f, 0.0f), Eigen::Vector4f(200, 160, 0.0f, 0.0f)};
+  TactileInputs in;
+  in.pad[0] = &p0;
+  EngineeredTactileEncoder enc;
+  Eigen::VectorXd both(kTactileDim), found(kTactileDim);
+  enc.encode(in, both);
+  p0.marker_lost = {0, 1};
+  enc.encode(in, found);
+  const double moved_mm = 10 * 0.0634;
+  EXPECT_NEAR(both(9), moved_mm / 2, 1e-12);  // mean displacement over two markers
+  EXPECT_NEAR(found(9), moved_mm, 1e-12);     // over the one that was found
+  EXPECT_NEAR(both(15), 0.5, 1e-12);          // fraction moved
+  EXPECT_NEAR(found(15), 1.0, 1e-12);
+}
+
 TEST(WrenchHistoryEncoder, TaresAndEstimatesThePayload) {
   WrenchHistoryEncoder ft;
   WrenchMsg w;

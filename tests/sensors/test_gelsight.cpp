@@ -283,6 +283,24 @@ TEST(GelSight, SlipIndicatorRisesWhenTheRimLetsGo) {
   EXPECT_GT(slipping.slip_indicator, 0.25);
 }
 
+// A marker the tracker cannot find within its search radius (0.9 mm) of its rest position is
+// flagged, and reports no displacement: a 1.2 mm shear takes the punch's stuck markers out of reach.
+TEST(GelSight, MarkersBeyondTheSearchRadiusAreFlaggedLost) {
+  GelSightModel pad(GelSightParams{}, Rng(23));
+  const TactileMsg small = pad.sense(0, withShear(flatPunch(3.5, 3.0, 0.5), 0.15, 0));
+  ASSERT_EQ(small.marker_lost.size(), small.markers.size());
+  EXPECT_EQ(std::count(small.marker_lost.begin(), small.marker_lost.end(), 1), 0);
+  const TactileMsg large = pad.sense(33'000, withShear(flatPunch(3.5, 3.0, 0.5), 1.2, 0));
+  const long lost = std::count(large.marker_lost.begin(), large.marker_lost.end(), 1);
+  EXPECT_EQ(lost, pad.diagnostics().markers_lost);
+  EXPECT_GT(lost, 0);
+  for (std::size_t m = 0; m < large.markers.size(); ++m)
+    if (large.marker_lost[m]) {
+      EXPECT_EQ(large.markers[m](2), 0.f) << m;
+      EXPECT_EQ(large.markers[m](3), 0.f) << m;
+    }
+}
+
 TEST(GelSight, NormalForceCalibrationFitsKAndScalesWithIntegral) {
   GelSightParams p;
   EXPECT_NEAR(defaultNormalForceK(p.gel), 0.05, 1e-12);  // 0.2 MPa / 4 mm
