@@ -68,8 +68,9 @@ struct RenderCamera {
 struct ImagingParams {
   float light_scale = 1.0f;                            ///< multiplies every light and the ambient
   Eigen::Vector3f gain_rgb = Eigen::Vector3f::Ones();  ///< exposure x white-balance gain per channel
-  /// Veiling glare around highlights: weight of a broad secondary specular lobe (exponent / 16)
-  /// on shiny surfaces, so highlights bloom and saturate as they do through a real lens.
+  /// Glare: weight of a broad secondary specular lobe (exponent / 16) on shiny surfaces, so a
+  /// highlight spreads over the lit side and saturates: a sheen on the surface itself; no light
+  /// spills onto neighbouring pixels (a lens's veiling glare is not modelled).
   float glare = 0.0f;
 };
 
