@@ -57,8 +57,8 @@ void warnAboutEarlierDump(const std::string& dump_dir) {
       if (it->path().extension() == ".png") ++images;
   if (images > 0)
     std::cerr << "twin run: warning: " << dump_dir << " already holds " << images << (images == 1 ? " image" : " images")
-              << " of an earlier dump; files of the same name are overwritten and the others stay "
-                 "(dump into an empty folder for one episode alone)"
+              << " of an earlier dump; images of the same name are overwritten and the others stay, and "
+                 "its CSVs are replaced when this run ends (dump into an empty folder for one episode alone)"
               << std::endl;
 }
 

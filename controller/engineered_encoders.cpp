@@ -161,7 +161,7 @@ void EngineeredTactileEncoder::encode(const TactileInputs& inputs, Eigen::Ref<Ei
     c[1] = m->contact_area_mm2 / kPadArea_mm2;
     c[2] = m->contact_centroid_mm.x() / 10.0;
     c[3] = m->contact_centroid_mm.y() / 10.0;
-    c[4] = m->normal_force_estimate_N / 10.0;
+    c[4] = m->normal_force_estimate_N / 10.0;  // 0, as the indentation, when the pad reads no depth
     c[5] = m->max_indentation_mm / 2.0;
     c[6] = m->mean_shear_mm.x();
     c[7] = m->mean_shear_mm.y();

@@ -24,6 +24,11 @@ class EngineeredVisualEncoder final : public VisualEncoder {
   std::vector<unsigned char> valid_;
 };
 
+/// Per pad 16 numbers from its TactileMsg (contact, area, centroid, force, indentation, shear, slip
+/// indicator, marker-field moments over the markers found, image brightness); then 32 from the F/T.
+/// A pad that reads no depth (TactileMsg::depth_valid false, a dead LED) codes force and
+/// indentation as 0, as a pad that does not press: the code has no slot to say which, so the
+/// controller takes its squeeze from the finger motors then (adaptive_grasp_controller.cpp).
 class EngineeredTactileEncoder final : public TactileEncoder {
  public:
   static constexpr int kPerPad = 16;

@@ -143,12 +143,15 @@ ImagingParams D435iModel::imagingParams() const {
   const auto& c = settings_.rgb;
   ImagingParams p;
   p.light_scale = static_cast<float>(c.light_scale);
-  // A light's intensity is its luminance, whatever its colour: illuminant_K's colour at unit
-  // luminance. The camera is balanced so that white under white_balance_K's light of unit luminance
-  // reads white: it divides by that light's colour. A mismatch tints (warmer light than assumed:
-  // reddish) without brightening; equal temperatures give exactly (1, 1, 1).
-  const auto unitLuminance = [](const Eigen::Vector3f& rgb) { return rgb / linearLuminance(rgb); };
-  const Eigen::Vector3f wb = unitLuminance(blackbodyRgb(c.illuminant_K)).cwiseQuotient(unitLuminance(blackbodyRgb(c.white_balance_K)));
+  // The camera divides by the colour of the light it assumes (white_balance_K): light of
+  // illuminant_K then comes out tinted by their ratio (warmer than assumed: reddish). The ratio is
+  // scaled to unit luminance, so that a mismatch either way tints grey without brightening it;
+  // equal temperatures give exactly (1, 1, 1).
+  Eigen::Vector3f wb = Eigen::Vector3f::Ones();
+  if (c.illuminant_K != c.white_balance_K) {
+    wb = blackbodyRgb(c.illuminant_K).cwiseQuotient(blackbodyRgb(c.white_balance_K));
+    wb /= linearLuminance(wb);
+  }
   p.gain_rgb = wb * static_cast<float>(c.exposure);
   p.glare = static_cast<float>(c.glare);
   return p;

@@ -54,8 +54,9 @@ struct TactilePipelineParams {
   /// A channel whose reference gain is below this carries too little light to invert (a dead or
   /// nearly dead LED: the noise then is the shading): no depth or force (TactileMsg::depth_valid).
   /// Measured in the default grasp, LED red at 0.5, 0.3, 0.2, 0.1, 0.05, 0 of nominal: 2.02, 2.03,
-  /// 2.04, 2.11, 2.56 and 36 N against the healthy 2.02 N.
-  double min_channel_gain = 0.1;
+  /// 2.04, 2.11, 2.56 and 36 N against the healthy 2.02 N. Below 0.1 of the light, then (the
+  /// estimated gain of a channel at 0.1 comes out a little under 0.1: the threshold leaves room).
+  double min_channel_gain = 0.08;
 };
 
 /// Intermediate results, for tests, calibration and the evaluator's plots.

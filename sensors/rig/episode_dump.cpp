@@ -22,9 +22,14 @@ std::string stamp(int index, TimeUs capture_us) {
   return buf;
 }
 
+// The CSVs are written under a name of their own and take their place in finish(): a run that
+// fails on its way (no EGL display, a bad configuration found late) leaves an earlier dump's CSVs
+// whole, listing its frames.
+constexpr const char* kPartial = ".partial";
+
 std::ofstream openCsv(const std::string& path, const char* header) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path, "", "cannot write the dump file");
+  std::ofstream out(path + kPartial);
+  if (!out) throw InputError(path + kPartial, "", "cannot write the dump file");
   out << header;
   return out;
 }
@@ -68,8 +73,10 @@ void EpisodeDump::onTactile(const TactileMsg& m, TimeUs delivered_us) {
                 toSeconds(delivered_us), f, m.in_contact ? 1 : 0, m.contact_area_mm2, centroid, depth,
                 m.mean_shear_mm.x(), m.mean_shear_mm.y(), m.slip_indicator, file.c_str(), m.mm_per_px);
   tactile_csv_ << line;
-  if (m.normal_force_estimate_N > strongest_force_N_[f]) {
-    strongest_force_N_[f] = m.normal_force_estimate_N;
+  // The strongest press by its force; where the pad reads no depth (a dead LED), by its area.
+  const double press = m.depth_valid ? m.normal_force_estimate_N : m.contact_area_mm2;
+  if (press > strongest_press_[f]) {
+    strongest_press_[f] = press;
     strongest_tactile_[f] = {m.width_px, m.height_px, m.rgb};
   }
 }
@@ -102,10 +109,12 @@ std::string EpisodeDump::finish() {
   // A full disk fails the streams' writes silently: say so rather than leave cut-short CSVs unnoticed.
   for (const auto& [csv, name] :
        {std::pair{&ft_csv_, "ft.csv"}, std::pair{&tactile_csv_, "tactile.csv"}, std::pair{&camera_csv_, "camera.csv"}}) {
-    csv->flush();
+    csv->close();
+    const std::string path = dir_ + "/" + name;
     if (!*csv)
-      throw InputError(dir_ + "/" + name, "",
+      throw InputError(path + kPartial, "",
                        std::string("cannot write the dump file (") + std::strerror(errno) + "; is the disk full?)");
+    std::filesystem::rename(path + kPartial, path);
   }
   // Six RGB frames evenly spaced from the first to the last, and the depth frame at half the
   // episode (as far as it was filmed) as a viewable image.

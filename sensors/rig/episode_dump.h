@@ -25,7 +25,9 @@ class EpisodeDump : public MessageSink {
   void onWrench(const WrenchMsg& msg, TimeUs delivered_us) override;
   void onTactile(const TactileMsg& msg, TimeUs delivered_us) override;
   void onCameraFrame(const CameraFrameMsg& msg, TimeUs delivered_us) override;
-  /// Waits for every image to be written (throws the first write error), writes the contact sheet;
+  /// Waits for every image to be written (throws the first write error), puts the CSVs in place
+  /// (written as NAME.csv.partial until then, so a run that fails first leaves an earlier dump's
+  /// CSVs whole), writes the contact sheet;
   /// returns its path, or "" when there was nothing to put on it (an episode ended before its first
   /// frame), and then writes none.
   std::string finish();
@@ -48,7 +50,7 @@ class EpisodeDump : public MessageSink {
   // episode of its middle (the default run: frame 112 of 226, 3.73 s of 7.46).
   EvenlySpacedFrames<SheetFrame> sheet_frames_{24};
   sensors::RgbImage strongest_tactile_[2];
-  double strongest_force_N_[2] = {-1, -1};
+  double strongest_press_[2] = {-1, -1};  // force (N), or area (mm^2) for a pad without depth
 };
 
 }  // namespace twin

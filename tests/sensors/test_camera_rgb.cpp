@@ -205,6 +205,13 @@ TEST(CameraRgb, WarmIlluminantAgainstDaylightBalanceTintsRedAtTheSameLuminance) 
   const Eigen::Vector3d balanced = linearMeans(s, 7);
   EXPECT_NEAR(balanced.x() / balanced.z(), 1.0, 0.03);
   EXPECT_NEAR(luminance(balanced), luminance(daylight), 0.02 * luminance(daylight));
+  // The other way round (daylight under a camera balanced for 3000 K): blue by the inverse ratio,
+  // and no brighter either (the two temperatures' colours alone would brighten it 23 %).
+  s.rgb.illuminant_K = 6500;
+  const Eigen::Vector3d cool = linearMeans(s, 7);
+  std::printf("6500 K light, 3000 K balance: linear B/R %.3f, luminance %.4f\n", cool.z() / cool.x(), luminance(cool));
+  EXPECT_NEAR(cool.z() / cool.x(), 6.15, 0.15);
+  EXPECT_NEAR(luminance(cool), luminance(daylight), 0.02 * luminance(daylight));
   const Eigen::Vector3f neutral = blackbodyRgb(6500);
   EXPECT_NEAR(neutral.x(), 1.008f, 0.002f);
   EXPECT_NEAR(neutral.z(), 0.965f, 0.002f);

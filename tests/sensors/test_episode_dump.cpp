@@ -176,14 +176,15 @@ TEST(EpisodeDump, ContactSheetHasSixCameraFramesWhateverTheEpisodesLength) {
   }
 }
 
-// A disk that fills up under the dump's CSV streams (here ft.csv points at /dev/full): finish()
+// A disk that fills up under the dump's CSV streams (here ft.csv, written as ft.csv.partial until
+// the dump finishes, points at /dev/full): finish()
 // names the file instead of leaving it cut short without a word.
 TEST(EpisodeDump, AStreamThatCannotBeWrittenIsAnError) {
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this machine";
   const fs::path dir = fs::path(::testing::TempDir()) / "twin_episode_dump_full";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  fs::create_symlink("/dev/full", dir / "ft.csv");
+  fs::create_symlink("/dev/full", dir / "ft.csv.partial");
   {
     EpisodeDump dump(dir.string());
     dump.onWrench(WrenchMsg{}, 4000);
@@ -195,5 +196,31 @@ TEST(EpisodeDump, AStreamThatCannotBeWrittenIsAnError) {
       EXPECT_NE(std::string(e.what()).find("is the disk full?"), std::string::npos) << e.what();
     }
   }
+  fs::remove_all(dir);
+}
+
+// A run that fails after its dump was opened (no EGL display, a late configuration error) must not
+// cost an earlier dump in the same folder its CSVs: they are replaced only when the dump finishes.
+TEST(EpisodeDump, AnEarlierDumpsCsvsStayUntilTheNewOneFinishes) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "twin_episode_dump_keep";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* name : {"ft.csv", "tactile.csv", "camera.csv"}) std::ofstream(dir / name) << "earlier\n";
+  {
+    EpisodeDump dump(dir.string());
+    dump.onTactile(padFrame(0, 17000, false), 29000);
+  }  // dropped without finish(), as when the run throws
+  for (const char* name : {"ft.csv", "tactile.csv", "camera.csv"}) {
+    const std::vector<std::string> rows = lines(dir / name);
+    ASSERT_EQ(rows.size(), 1u) << name;
+    EXPECT_EQ(rows[0], "earlier") << name;
+  }
+  {
+    EpisodeDump dump(dir.string());
+    dump.onTactile(padFrame(0, 17000, false), 29000);
+    dump.finish();
+  }
+  EXPECT_EQ(lines(dir / "tactile.csv").size(), 2u);  // header and the row
+  EXPECT_FALSE(fs::exists(dir / "tactile.csv.partial"));
   fs::remove_all(dir);
 }

@@ -98,14 +98,14 @@ TEST(GelSightDegradation, LedsThatSaturateTheCameraGiveNoFalseContact) {
 }
 
 // One LED channel dimmed: down to a tenth of its light the pipeline still inverts the shading (the
-// depth within 0.1 mm of the healthy pad's); below min_channel_gain (0.1) the channel is noise, and
+// depth within 0.1 mm of the healthy pad's); below min_channel_gain (0.08) the channel is noise, and
 // the pipeline says it has no depth (until 2026-12-25 a dark red LED read 36 N and 6.9 mm in the
 // grasp, on a 4 mm gel), while the contact is still seen.
 TEST(GelSightDegradation, ADeadLedChannelLeavesContactButNoDepth) {
   GelSightModel healthy(GelSightParams{}, Rng(2));
   const TactileMsg h = healthy.sense(0, sphere(10, 0.6));
   ASSERT_TRUE(h.depth_valid);
-  for (const double red : {0.2, 0.05, 0.0}) {
+  for (const double red : {0.2, 0.1, 0.05, 0.0}) {
     TactileDegradation d;
     d.led_intensity = Eigen::Vector3d(red, 1, 1);
     GelSightModel pad(withDegradation(d), Rng(2));
