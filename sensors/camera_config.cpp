@@ -104,16 +104,19 @@ CameraSettings loadCameraSettings(const ConfigNode& node) {
   }
   // The range window against the minimum range in effect, given or derived from the image's fx
   // (a long calibrated fx alone can push it past max_range_m): else no pixel has depth.
+  // Blamed on the first key given that sets either end (a disabled depth model has no range).
   const double min_range = minRange_m(s);
-  if (s.depth.max_range_m <= min_range) {
+  if (s.depth.enabled && s.depth.max_range_m <= min_range) {
     std::ostringstream msg;
-    msg << std::setprecision(4) << "the depth range is empty: max_range_m (" << s.depth.max_range_m << " m) must exceed the minimum range, "
-        << min_range << " m"
+    msg << std::setprecision(4) << "the depth range is empty: max_range_m (" << s.depth.max_range_m
+        << " m) must exceed the minimum range, " << min_range << " m"
         << (s.depth.min_range_m > 0 ? " (min_range_m)" : " (fx * baseline_m / max_disparity_px)");
-    const std::optional<ConfigNode> d = node.optionalMap("depth");
-    if (d && d->has("max_range_m")) d->fail("max_range_m", msg.str());
-    if (d && d->has("min_range_m")) d->fail("min_range_m", msg.str());
-    node.fail(node.has("intrinsics") ? "intrinsics" : "depth", msg.str());
+    if (const std::optional<ConfigNode> d = node.optionalMap("depth"))
+      for (const char* key : {"max_range_m", "min_range_m", "max_disparity_px", "baseline_m"})
+        if (d->has(key)) d->fail(key, msg.str());
+    for (const char* key : {"intrinsics", "hfov_deg", "resolution", "preset"})
+      if (node.has(key)) node.fail(key, msg.str());
+    node.fail("depth", msg.str());  // not reached: the defaults give 0.16 m against 6 m
   }
   if (auto c = node.optionalMap("rgb")) {
     c->allowOnly({"enabled", "exposure", "light_scale", "illuminant_K", "white_balance_K", "glare", "read_noise",

@@ -25,12 +25,19 @@ void readPeriod(const ConfigNode& n, TimeUs step_us, TimeUs& period_us) {
       n.fail(key, m.str());
     }
     const double period = 1e6 / rate;
+    // The same bounds as period_us's, before any conversion to the integer clock.
+    if (!(period >= 1 && period <= 3.6e9)) {
+      std::ostringstream s;
+      s << "a rate of " << rate << " Hz is a period of " << period << " us; expected 1 us to 3.6e9 us (1 MHz to "
+        << "1 / 3600 Hz)";
+      n.fail(key, s.str());
+    }
     const double rounded = std::round(period);
     if (std::abs(period - rounded) > 1e-6 * period) {
       std::ostringstream s;
       s << "a rate of " << rate << " Hz is a period of " << period
         << " us, not a whole number of microseconds; give period_us instead (e.g. "
-        << (std::llround(period / step_us) * step_us) << ")";
+        << std::max<TimeUs>(step_us, std::llround(period / step_us) * step_us) << ")";
       n.fail(key, s.str());
     }
     period_us = static_cast<TimeUs>(rounded);

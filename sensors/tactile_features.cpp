@@ -223,8 +223,9 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
     if (!valid_[k] || !(diff_[k] > thr_sum)) continue;
     const std::size_t p0 = (static_cast<std::size_t>(k / bw) * B * W + static_cast<std::size_t>(k % bw) * B) * 3;
     int sum = 0;
-    for (const std::size_t p : {p0, p0 + ref_row})
-      for (std::size_t i = p; i < p + 3 * B; ++i) sum += std::abs(int(rgb[i]) - int(reference_rgb_[i]));
+    for (int r = 0; r < B; ++r)
+      for (std::size_t i = p0 + r * ref_row; i < p0 + r * ref_row + 3 * B; ++i)
+        sum += std::abs(int(rgb[i]) - int(reference_rgb_[i]));
     if (!(static_cast<float>(sum) > thr_sum)) diff_[k] = 0.f;
   }
   contactMaskFromBlocks(diff_.data(), valid_.data(), bw, bh, thr_sum, mask_scratch_, mask);

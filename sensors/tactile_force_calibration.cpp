@@ -1,6 +1,7 @@
 #include "sensors/tactile_force_calibration.h"
 
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 #include "core/error.h"
@@ -28,7 +29,15 @@ double fitElasticNormalForceK(const GelSightParams& params) {
     pad.sense(t += 33'000, press);
     samples.push_back({pad.diagnostics().indentation_integral_mm3, F});
   }
-  return calibrateNormalForce(samples);
+  for (const NormalForceSample& s : samples)
+    if (s.indentation_integral_mm3 > 0) return calibrateNormalForce(samples);
+  // A gel so stiff (or a contact threshold so high) that the pipeline saw none of the presses.
+  std::ostringstream msg;
+  msg << "not given, and the " << (p.gel.contact_model == GelContactModel::kHalfSpace ? "half_space" : "elastic_layer")
+      << " gel's calibration presses (a 10 mm sphere under 0.2-1.5 N) left no imprint the pipeline sees (gel E "
+      << p.gel.youngs_modulus_MPa << " MPa, contact threshold " << p.pipeline.contact_threshold_dn
+      << " DN): give it (N/mm^3)";
+  throw InputError("", "sensors.tactile.pipeline.normal_force_k_N_per_mm3", msg.str());
 }
 
 }  // namespace twin

@@ -252,6 +252,9 @@ rgb: {light_scale: 0.4, illuminant_K: 4000}
   expectError("depth: {max_range_m: 0.1}", "0.1606");  // 404.6 px * 0.05 m / 126 px
   expectError("depth: {min_range_m: 7}", "field 'depth.min_range_m'");
   expectError("intrinsics: {fx: 20000, fy: 20000, cx: 319.5, cy: 239.5}", "field 'intrinsics'");
+  expectError("depth: {max_disparity_px: 1}", "field 'depth.max_disparity_px'");
+  expectError("hfov_deg: 10\nresolution: [4096, 2304]", "field 'hfov_deg'");
+  EXPECT_NO_THROW(loadCameraSettings(ConfigNode::loadString("depth: {enabled: false, max_range_m: 0.1}", "camera.yaml")));
   expectError("depth: {specular_grazing_deg: 5}", "field 'depth.specular_grazing_deg': specular_mirror_deg (12) must be "
                                                   "below specular_grazing_deg (5)");
 }

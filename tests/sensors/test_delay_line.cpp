@@ -149,6 +149,13 @@ TEST(SensorTimingConfig, RejectsUnknownKeysNonPositiveAndUnrepresentableRates) {
   EXPECT_NE(m.find("whole number of physics steps"), std::string::npos) << m;
   EXPECT_EQ(m.find("0 or"), std::string::npos) << "a zero period is not a valid suggestion: " << m;
   EXPECT_NE(m.find("nearest valid period: 1000 us"), std::string::npos) << m;
+  // Rates whose period the integer clock cannot hold, and the suggestion never below one step.
+  m = errorOf("ft: {rate_Hz: 1e-20}\n", 500);
+  EXPECT_NE(m.find("expected 1 us to 3.6e9 us"), std::string::npos) << m;
+  m = errorOf("ft: {rate_Hz: 1e-12}\n", 500);
+  EXPECT_NE(m.find("expected 1 us to 3.6e9 us"), std::string::npos) << m;
+  m = errorOf("ft: {rate_Hz: 7000}\n", 500);  // 142.857 us: the nearest multiple of the step would be 0
+  EXPECT_NE(m.find("e.g. 500)"), std::string::npos) << m;
   m = errorOf("camera: {rate_Hz: -0.5}\n", 500);
   EXPECT_NE(m.find("found -0.5 ("), std::string::npos) << "the value as written, not std::to_string's: " << m;
   // A phase places the captures within one period; a longer one would delay or switch the sensor off.

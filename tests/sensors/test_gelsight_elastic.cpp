@@ -215,6 +215,16 @@ TEST(GelSightElastic, SelfCalibratedPipelineReadsAnotherSpheresLoad) {
       }
     }
   }
+  // A gel so stiff that the presses leave no imprint the pipeline sees: an error that names the key
+  // to give instead.
+  GelSightParams stiff = padWith(GelContactModel::kHalfSpace);
+  stiff.gel.youngs_modulus_MPa = 100;
+  try {
+    GelSightModel pad(stiff, Rng(19));
+    ADD_FAILURE() << "no error for a calibration that saw nothing";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "sensors.tactile.pipeline.normal_force_k_N_per_mm3") << e.what();
+  }
   // The thin layer keeps E / t, its exact constant.
   GelSightModel thin(GelSightParams{}, Rng(19));
   EXPECT_EQ(thin.normalForceK(), defaultNormalForceK(GelSightParams{}.gel));
