@@ -1,5 +1,7 @@
 #include "sensors/rig/sensor_rig_config.h"
 
+#include <optional>
+
 #include "core/error.h"
 #include "sensors/camera_config.h"
 #include "sensors/sensor_timing_config.h"
@@ -88,6 +90,17 @@ SensorRigSettings loadSensorRigSettings(const ConfigNode& n, TimeUs step_us) {
     const std::string preset = f->choice("preset", "ati_mini45", {"ati_mini45", "robotiq_ft300"});
     s.ft = preset == "robotiq_ft300" ? ftParamsRobotiqFt300() : FtSensorParams{};
     s.ft = agedFtParams(s.ft, f->numberIn("age_years", 0.0, 0.0, 50.0));
+    // The FT 300 streams at 100 Hz and its noise figures are that stream's: read at the default
+    // 2 kHz, 20 independent samples per 10 ms would average 4.5 times below the sheet's noise. Its
+    // F/T period is 10 ms then, unless the scenario's timing sets one.
+    const std::optional<ConfigNode> timing = n.optionalMap("timing");
+    const std::optional<ConfigNode> ft_timing = timing ? timing->optionalMap("ft") : std::nullopt;
+    if (preset == "robotiq_ft300" && !(ft_timing && (ft_timing->has("rate_Hz") || ft_timing->has("period_us")))) {
+      s.timing.ft_period_us = 10'000;
+      if (s.timing.ft_period_us % step_us != 0)
+        f->fail("preset", "the FT 300's 100 Hz is not a whole number of physics steps of " + std::to_string(step_us) +
+                              " us: set sensors.timing.ft.period_us");
+    }
   }
   return s;
 }

@@ -374,6 +374,12 @@ TEST(SensorRig, ScenarioSensorSectionIsValidatedWithFieldNames) {
       500);
   EXPECT_FALSE(s.camera_enabled);
   EXPECT_GT(s.ft.force_noise_sigma_N.x(), 1.0);  // the FT 300's 1.2 N, aged
+  EXPECT_EQ(s.timing.ft_period_us, 10'000);       // at its own 100 Hz, the rate its noise is given at
+  EXPECT_EQ(loadSensorRigSettings(ConfigNode::loadString("sensors:\n  timing: {ft: {period_us: 1000}}\n"
+                                                         "  ft: {preset: robotiq_ft300}\n", "s.yaml").map("sensors"),
+                                  500).timing.ft_period_us,
+            1000);  // unless the timing says otherwise
+  EXPECT_EQ(SensorRigSettings{}.timing.ft_period_us, 500);  // the default (Mini45-class) sensor: 2 kHz
   EXPECT_NE(bad("sensors:\n  object_appearance: {specular: 1.5}\n").find("sensors.object_appearance.specular"), std::string::npos);
   EXPECT_NE(bad("sensors:\n  object_appearance: {albedo: [1, 2, 0]}\n").find("[0, 1] (linear RGB)"), std::string::npos);
   EXPECT_NE(bad("sensors:\n  object_appearance: {gloss: 1}\n").find("unknown key"), std::string::npos);
