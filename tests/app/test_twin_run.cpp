@@ -3,6 +3,7 @@
 // that cannot run the sensors exit code 4.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -263,12 +264,14 @@ TEST(TwinRun, DumpWritesEverySensorsImagesAndStreams) {
   const std::size_t at = summary.find("\"sim_time_s\": ");
   ASSERT_NE(at, std::string::npos) << summary;
   const double T = std::stod(summary.substr(at + 14));
-  // Camera and tactile at 30 Hz (the first capture at t = 0 or one period in; the last may be due
-  // after the end), F/T at 2 kHz.
+  // Exactly the captures whose delivery (capture + latency) falls within the episode's T: camera
+  // every 33 ms from 33 ms (latency 18 ms), pads every 33 ms from 17 ms (12 ms), F/T every 0.5 ms
+  // from 0.5 ms (4 ms); the initial state at t = 0 is not sampled (docs/sensors.md).
+  const long T_us = std::lround(T * 1e6);
   const std::size_t frames = countFiles(dir / "d" / "camera", "rgb_");
-  EXPECT_NEAR(static_cast<double>(frames), 30 * T, 2) << T;
+  EXPECT_EQ(static_cast<long>(frames), (T_us - 18'000) / 33'000) << T;
   EXPECT_EQ(countFiles(dir / "d" / "camera", "depth_"), frames);
-  EXPECT_NEAR(static_cast<double>(countFiles(dir / "d" / "tactile", "left_")), 30 * T, 2);
+  EXPECT_EQ(static_cast<long>(countFiles(dir / "d" / "tactile", "left_")), (T_us - 29'000) / 33'000 + 1) << T;
   EXPECT_EQ(countFiles(dir / "d" / "tactile", "right_"), countFiles(dir / "d" / "tactile", "left_"));
   for (const auto& e : fs::directory_iterator(dir / "d" / "camera")) {
     const bool depth = e.path().filename().string().rfind("depth_", 0) == 0;
@@ -288,7 +291,7 @@ TEST(TwinRun, DumpWritesEverySensorsImagesAndStreams) {
     EXPECT_NEAR(delivered - capture, 0.004, 1e-6) << line;
     ++rows;
   }
-  EXPECT_NEAR(static_cast<double>(rows), 2000 * T, 10) << T;
+  EXPECT_EQ(static_cast<long>(rows), (T_us - 4'000) / 500) << T;
   EXPECT_EQ(slurp(dir / "d" / "tactile.csv").rfind("capture_s,delivered_s,finger,in_contact", 0), 0u);
   const std::string cameras = slurp(dir / "d" / "camera.csv");  // a header and a row per camera frame
   EXPECT_EQ(cameras.rfind("frame,capture_s,delivered_s,rgb_file,depth_file,", 0), 0u);
