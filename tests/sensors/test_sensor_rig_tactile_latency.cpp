@@ -32,9 +32,11 @@ void moveAndStop(SoftBody& body, const Eigen::Vector3d& d_W) {
   sb->updateBounds();
 }
 
-}  // namespace
-
-TEST(SensorRig, FirstTactileMessageAfterTheObjectLeavesThePadsIsTheFirstCapturedAfterIt) {
+// One grasp whose ball leaves the pads at a tick 0.3 s into the hold: on a tactile tick itself
+// (the capture at that tick precedes the change: the change acts on the step that starts there),
+// or between two.
+void checkChange(bool on_a_tactile_tick) {
+  SCOPED_TRACE(on_a_tactile_tick ? "change on a tactile tick" : "change between tactile ticks");
   const Scenario scenario = loadScenario(kDefault);
   GraspScene scene(scenario);
   ScriptedGrasp grasp(scene.kinematics(), scenario.grasp, scene.graspPose());
@@ -46,10 +48,13 @@ TEST(SensorRig, FirstTactileMessageAfterTheObjectLeavesThePadsIsTheFirstCaptured
   SensorRig rig(settings, 3, rec);
   rig.start(scene);
   const SensorTiming& t = settings.timing;
-  // A known tick 0.3 s into the hold, placed between two tactile ticks (it could be any tick).
   const TimeUs step_us = scene.world().settings().step_us;
   TimeUs change_us = fromSeconds(grasp.phaseStart(GraspPhase::kHold) + 0.3) / step_us * step_us;
-  while ((change_us - t.tactile_phase_us) % t.tactile_period_us < 5'000) change_us += step_us;
+  if (on_a_tactile_tick) {
+    while ((change_us - t.tactile_phase_us) % t.tactile_period_us != 0) change_us += step_us;
+  } else {
+    while ((change_us - t.tactile_phase_us) % t.tactile_period_us < 5'000) change_us += step_us;
+  }
   const TimeUs end_us = change_us + 4 * t.tactile_period_us;
   ArmCommand cmd;
   while (scene.world().time() < end_us) {
@@ -92,4 +97,11 @@ TEST(SensorRig, FirstTactileMessageAfterTheObjectLeavesThePadsIsTheFirstCaptured
     EXPECT_EQ(before[f], 1) << "pad " << f;
     EXPECT_EQ(after[f], 1) << "pad " << f;
   }
+}
+
+}  // namespace
+
+TEST(SensorRig, FirstTactileMessageAfterTheObjectLeavesThePadsIsTheFirstCapturedAfterIt) {
+  checkChange(false);
+  checkChange(true);
 }
