@@ -64,11 +64,19 @@ void warnAboutEarlierDump(const std::string& dump_dir) {
 
 #ifdef TWIN_HAVE_SENSORS
 /// Finishes a dump and says what it holds.
-void finishDump(EpisodeDump& dump) {
+void finishDump(EpisodeDump& dump, bool camera_enabled) {
   const std::string sheet = dump.finish();
   std::cerr << "twin run: dumped " << dump.cameraFrames() << " camera frames, " << dump.tactileFrames()
             << " tactile frames, ft.csv, tactile.csv, camera.csv and "
             << (sheet.empty() ? std::string("no contact sheet (no frame was captured)") : sheet) << std::endl;
+  // A period or latency as long as the episode is valid timing, but leaves its stream empty.
+  std::string empty;
+  if (dump.wrenchSamples() == 0) empty += " F/T";
+  if (dump.tactileFrames() == 0) empty += " tactile";
+  if (camera_enabled && dump.cameraFrames() == 0) empty += " camera";
+  if (!empty.empty())
+    std::cerr << "twin run: warning: no" << empty << " measurement was delivered in this episode (a period, phase or "
+              << "latency in sensors.timing as long as the episode, or an episode ended early?)" << std::endl;
 }
 #endif
 
@@ -151,7 +159,7 @@ int run(const RunOptions& o) {
       options.max_duration_s = o.max_duration_s;
       options.dump = dump.get();
       s = runClosedLoopEpisode(scenario, options, trace, &std::cerr);
-      if (dump) finishDump(*dump);
+      if (dump) finishDump(*dump, sensors.camera_enabled);
 #else
       throw InputError("command line", "--method", "this build has no controller (configure with -DTWIN_WITH_CONTROLLER=ON)");
 #endif
@@ -164,7 +172,7 @@ int run(const RunOptions& o) {
       std::cerr << "twin run: sensors on, camera rendered by " << rig.rendererName() << std::endl;
       s = runScriptedEpisode(scenario, trace, &std::cerr, &rig);
       s.camera_renderer = rig.rendererName();
-      finishDump(dump);
+      finishDump(dump, sensors.camera_enabled);
 #else
       throw InputError("command line", "--dump", "this build has no sensor emulators (configure with -DTWIN_WITH_SENSORS=ON)");
 #endif

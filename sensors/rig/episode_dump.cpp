@@ -49,6 +49,7 @@ EpisodeDump::EpisodeDump(const std::string& dir) : dir_(dir) {
 }
 
 void EpisodeDump::onWrench(const WrenchMsg& m, TimeUs delivered_us) {
+  ++wrench_samples_;
   char line[256];
   std::snprintf(line, sizeof line, "%.6f,%.6f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d\n", toSeconds(m.capture_us),
                 toSeconds(delivered_us), m.force_S_N.x(), m.force_S_N.y(), m.force_S_N.z(), m.torque_S_Nm.x(),

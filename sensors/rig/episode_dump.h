@@ -32,6 +32,7 @@ class EpisodeDump : public MessageSink {
   /// frame), and then writes none.
   std::string finish();
   int cameraFrames() const { return camera_frames_; }
+  int wrenchSamples() const { return wrench_samples_; }
   int tactileFrames() const { return tactile_frames_[0] + tactile_frames_[1]; }
 
  private:
@@ -45,6 +46,7 @@ class EpisodeDump : public MessageSink {
   sensors::BackgroundPngWriter png_;
   std::ofstream ft_csv_, tactile_csv_, camera_csv_;
   int camera_frames_ = 0;
+  int wrench_samples_ = 0;
   int tactile_frames_[2] = {0, 0};
   // 24 kept (at most 25 frames, 38 MB at 640 x 480): the depth preview lands within a 24th of the
   // episode of its middle (the default run: frame 112 of 226, 3.73 s of 7.46).

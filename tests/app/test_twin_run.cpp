@@ -213,6 +213,20 @@ TEST(TwinRun, ClosedLoopTrialStoppedEarlyReportsNoErrorsAsNull) {
 // and keeps them, through a whole run that writes its own frames beside them. (It used to stop the
 // run with an EGL platform that does not exist, before any frame was written: nothing could have
 // been deleted.)
+// Timing that is valid but as long as the episode leaves a stream empty: said, not an error.
+TEST(TwinRun, DumpSaysWhichStreamStayedEmpty) {
+  const fs::path dir = freshDir("twin_empty_stream");
+  const fs::path scenario = writeShortScenario(dir);
+  std::string out;
+  ASSERT_EQ(runTwin("run " + scenario.string() + " --set sensors.camera_enabled=false --set "
+                    "sensors.timing.ft.latency_ms=100000 --out " + (dir / "o").string() + " --dump " + (dir / "d").string(),
+                    &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("warning: no F/T measurement was delivered"), std::string::npos) << out;  // and not the camera, off
+  fs::remove_all(dir);
+}
+
 TEST(TwinRun, DumpIntoAnEarlierDumpWarnsAndDeletesNothing) {
   const fs::path dir = freshDir("twin_old_dump");
   fs::create_directories(dir / "d" / "camera");
@@ -224,6 +238,7 @@ TEST(TwinRun, DumpIntoAnEarlierDumpWarnsAndDeletesNothing) {
             0)
       << out;
   EXPECT_NE(out.find("already holds 1 image of an earlier dump"), std::string::npos) << out;
+  EXPECT_EQ(out.find("measurement was delivered"), std::string::npos) << out;  // every stream has some
   EXPECT_EQ(slurp(dir / "d" / "camera" / "rgb_9999_t099.0000s.png"), "earlier");
   EXPECT_TRUE(fs::exists(dir / "d" / "camera" / "rgb_0000_t000.0330s.png")) << "the new dump was not written";
   fs::remove_all(dir);
