@@ -273,14 +273,20 @@ TEST(GelSight, VelocityInputIntegratesShearFromContactStart) {
 
 TEST(GelSight, SlipIndicatorRisesWhenTheRimLetsGo) {
   // A large shear exceeds the stick limit 2.9 * depth near the punch's rounded rim: rim markers lag
-  // the interior ones (incipient slip), the displacement field is no longer rigid.
+  // the interior ones (incipient slip), the displacement field is no longer rigid. 0.75 mm keeps
+  // every marker within the tracker's 0.9 mm, so the indicator compares the rim with the interior
+  // (at 1.2 mm the interior's markers are lost and it would see the rim alone; until 2026-12-25
+  // this test sheared 1.2 mm).
   GelSightModel pad(GelSightParams{}, Rng(23));
   const TactileMsg stuck = pad.sense(0, withShear(flatPunch(3.5, 3.0, 0.5), 0.15, 0));
-  const TactileMsg slipping = pad.sense(33'000, withShear(flatPunch(3.5, 3.0, 0.5), 1.2, 0));
-  std::printf("slip: stuck %.2f (%d markers), slipping %.2f (%d markers)\n", stuck.slip_indicator,
-              pad.diagnostics().markers_in_contact, slipping.slip_indicator, pad.diagnostics().markers_in_contact);
+  const int stuck_markers = pad.diagnostics().markers_in_contact;
+  const TactileMsg slipping = pad.sense(33'000, withShear(flatPunch(3.5, 3.0, 0.5), 0.75, 0));
+  std::printf("slip: stuck %.2f (%d markers), slipping %.2f (%d markers, %d lost)\n", stuck.slip_indicator,
+              stuck_markers, slipping.slip_indicator, pad.diagnostics().markers_in_contact, pad.diagnostics().markers_lost);
   EXPECT_LT(stuck.slip_indicator, 0.1);
   EXPECT_GT(slipping.slip_indicator, 0.25);
+  EXPECT_EQ(pad.diagnostics().markers_lost, 0);
+  EXPECT_GE(pad.diagnostics().markers_in_contact, stuck_markers);
 }
 
 // A marker the tracker cannot find within its search radius (0.9 mm) of its rest position is
