@@ -10,6 +10,9 @@
 namespace twin::sensors {
 namespace {
 
+// Rec. 709 luminance Y of a linear RGB colour.
+float linearLuminance(const Eigen::Vector3f& rgb) { return 0.2126f * rgb.x() + 0.7152f * rgb.y() + 0.0722f * rgb.z(); }
+
 constexpr double kPi = 3.14159265358979323846;
 
 // Acklam's rational approximation of the inverse standard normal CDF (relative error < 1.2e-9).
@@ -90,8 +93,6 @@ double minRange_m(const CameraSettings& s) {
   if (s.depth.min_range_m > 0) return s.depth.min_range_m;
   return stereoFocalPx(s) * s.depth.baseline_m / s.depth.max_disparity_px;
 }
-
-float linearLuminance(const Eigen::Vector3f& rgb) { return 0.2126f * rgb.x() + 0.7152f * rgb.y() + 0.0722f * rgb.z(); }
 
 Eigen::Vector3f blackbodyRgb(double kelvin) {
   const double t = std::clamp(kelvin, 1000.0, 40000.0) / 100.0;

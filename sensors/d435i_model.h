@@ -99,8 +99,6 @@ double minRange_m(const CameraSettings& s);
 const std::vector<float>& depthNoiseQuantiles();
 /// Linear RGB (green = 1) of a black body at `kelvin`, from Tanner Helland's fit (1000-40000 K).
 Eigen::Vector3f blackbodyRgb(double kelvin);
-/// Rec. 709 luminance Y of a linear RGB colour.
-float linearLuminance(const Eigen::Vector3f& rgb);
 
 class D435iModel {
  public:

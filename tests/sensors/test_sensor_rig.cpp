@@ -18,12 +18,12 @@
 #include "sim/grasp_scene.h"
 #include "sim/scripted_grasp.h"
 #include "tests/sensors/recording_sink.h"
+#include "tests/sensors/rig_test_scene.h"
 
 using namespace twin;
+using namespace twin::rig_test;
 
 namespace {
-
-const std::string kDefault = std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml";
 
 /// Fraction of colour samples that differ by more than 40 levels: sensor noise (about 2.4 levels
 /// RMS) essentially never does, a moved object does.
@@ -32,17 +32,6 @@ double changedFraction(const std::vector<std::uint8_t>& a, const std::vector<std
   for (std::size_t i = 0; i < a.size(); ++i) n += std::abs(static_cast<int>(a[i]) - static_cast<int>(b[i])) > 40;
   return static_cast<double>(n) / static_cast<double>(a.size());
 }
-
-/// The default scenario's scene with the arm at the scripted grasp's home configuration.
-struct HomeScene {
-  Scenario scenario = loadScenario(kDefault);
-  GraspScene scene{scenario};
-  Vector6d q = ScriptedGrasp(scene.kinematics(), scenario.grasp, scene.objectStartPose()).homeConfiguration();
-  HomeScene() { scene.robot().setArmState(q); }
-};
-
-// The links below the flange: what the wrist sensor carries.
-const char* const kGripperLinks[] = {"gripper_body", "left_finger", "right_finger", "left_pad", "right_pad"};
 
 double gripperMassKg(const GraspScene& scene) {
   double kg = 0;

@@ -11,19 +11,15 @@
 #include <string>
 #include <vector>
 
-#include "core/config.h"
 #include "sensors/rig/sensor_rig.h"
 #include "sensors/rig/sensor_rig_config.h"
-#include "sim/grasp_scene.h"
-#include "sim/scripted_grasp.h"
 #include "tests/sensors/recording_sink.h"
+#include "tests/sensors/rig_test_scene.h"
 
 using namespace twin;
+using namespace twin::rig_test;
 
 namespace {
-
-const std::string kDefault = std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml";
-const char* const kGripperLinks[] = {"gripper_body", "left_finger", "right_finger", "left_pad", "right_pad"};
 
 struct Expected {
   Eigen::Vector3d force_S_N, torque_S_Nm, static_force_S_N;
@@ -32,10 +28,9 @@ struct Expected {
 }  // namespace
 
 TEST(SensorRig, WristSensorFeelsTheCentripetalLoadOfTheTurningArm) {
-  const Scenario scenario = loadScenario(kDefault);
-  GraspScene scene(scenario);
-  Vector6d q = ScriptedGrasp(scene.kinematics(), scenario.grasp, scene.objectStartPose()).homeConfiguration();
-  scene.robot().setArmState(q);
+  HomeScene home;
+  GraspScene& scene = home.scene;
+  Vector6d& q = home.q;
   const Eigen::Vector2d fingers = scene.robot().fingerPositions();
   Recorder rec;
   SensorRigSettings settings;

@@ -13,12 +13,12 @@
 #include "sim/gripper_driver.h"
 #include "sim/scripted_grasp.h"
 #include "tests/sensors/recording_sink.h"
+#include "tests/sensors/rig_test_scene.h"
 
 using namespace twin;
+using namespace twin::rig_test;
 
 namespace {
-
-const std::string kDefault = std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml";
 
 /// Moves every node of the body by d_W (m) and stops it: the object is somewhere else at once.
 void moveAndStop(SoftBody& body, const Eigen::Vector3d& d_W) {
