@@ -169,7 +169,8 @@ int run(const RunOptions& o) {
 #ifdef TWIN_HAVE_SENSORS
       EpisodeDump dump(o.dump_dir);
       SensorRig rig(sensors, scenario.seed, dump);
-      std::cerr << "twin run: sensors on, camera rendered by " << rig.rendererName() << std::endl;
+      if (sensors.camera_enabled) std::cerr << "twin run: sensors on, camera rendered by " << rig.rendererName() << std::endl;
+      else std::cerr << "twin run: sensors on, camera off (sensors.camera_enabled: false)" << std::endl;
       s = runScriptedEpisode(scenario, trace, &std::cerr, &rig);
       s.camera_renderer = rig.rendererName();
       finishDump(dump, sensors.camera_enabled);

@@ -59,6 +59,11 @@ CameraSettings loadCameraSettings(const ConfigNode& node) {
     const Eigen::Vector3d up = vec3(node.vector("up", 3, {0, 0, 1}));
     if ((target - eye).norm() < 1e-6) node.fail("look_at_m", "must differ from position_m");
     if (up.norm() < 1e-9) node.fail("up", "must be a non-zero vector");
+    // Along the view the image's roll is undefined (a camera looking straight down is a common mount).
+    if (up.normalized().cross((target - eye).normalized()).norm() < 1e-6)
+      node.fail("up", std::string(node.has("up") ? "is" : "the default [0, 0, 1] is") +
+                          " parallel to the view (look_at_m - position_m), which leaves the image's roll undefined: "
+                          "give an up across the view, e.g. up: [1, 0, 0] for a camera looking straight down");
     s.X_WC = lookAt(eye, target, up);
   }
   s.near_m = node.numberIn("near_m", s.near_m, 1e-4, 10.0);
@@ -117,6 +122,14 @@ CameraSettings loadCameraSettings(const ConfigNode& node) {
     for (const char* key : {"intrinsics", "hfov_deg", "resolution", "preset"})
       if (node.has(key)) node.fail(key, msg.str());
     node.fail("depth", msg.str());  // not reached: the defaults give 0.16 m against 6 m
+  }
+  // The clip planes bound what is drawn: a window that misses the depth range leaves every pixel
+  // without depth. (A far plane inside the range cuts the depth there, as asked.)
+  if (s.depth.enabled && (s.near_m >= s.depth.max_range_m || s.far_m <= min_range)) {
+    std::ostringstream msg;
+    msg << std::setprecision(4) << "the clip planes [near_m " << s.near_m << ", far_m " << s.far_m
+        << "] m miss the depth range [" << min_range << ", " << s.depth.max_range_m << "] m: no pixel could have depth";
+    node.fail(s.near_m >= s.depth.max_range_m ? "near_m" : "far_m", msg.str());
   }
   if (auto c = node.optionalMap("rgb")) {
     c->allowOnly({"enabled", "exposure", "light_scale", "illuminant_K", "white_balance_K", "glare", "read_noise",

@@ -75,7 +75,7 @@ struct CameraSettings {
 /// The D435i's depth imagers are 1280 x 800 pixels; `hfov_deg` (87 by the datasheet) spans their
 /// 1280 columns, which the 1280 x 720 mode keeps whole (87 x 56.2 deg; the sheet says 87 x 58).
 /// Every other mode scales the imager by max(W / 1280, H / 800) to cover W x H and crops the centre:
-/// 848 x 480 keeps the width (86.6 x 56.2 deg), 640 x 480 keeps the height and crops the width
+/// 848 x 480 keeps the width (87 x 56.5 deg), 640 x 480 keeps the height and crops the width
 /// (scale 0.6: 76.7 x 61.3 deg, fx 404.6 px). That 0.6 is the ratio of published 640 x 480 and
 /// 1280 x 720 calibrations of D435-series cameras (e.g. fx about 385-390 and 640-650 px).
 constexpr int kD435iImagerWidthPx = 1280, kD435iImagerHeightPx = 800;

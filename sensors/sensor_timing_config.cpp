@@ -11,6 +11,8 @@
 namespace twin {
 namespace {
 
+constexpr double kMaxLatencyMs = 1000.0;
+
 // Reads rate_Hz or period_us (not both) into period_us, validating against the physics step.
 void readPeriod(const ConfigNode& n, TimeUs step_us, TimeUs& period_us) {
   const bool has_rate = n.has("rate_Hz"), has_period = n.has("period_us");
@@ -60,7 +62,9 @@ void readPeriod(const ConfigNode& n, TimeUs step_us, TimeUs& period_us) {
 
 void readLatency(const ConfigNode& n, TimeUs& latency_us) {
   if (!n.has("latency_ms")) return;
-  const double ms = n.numberIn("latency_ms", 0.0, 1e6);
+  // At most 1 s: a capture is held until its delivery (a camera frame ~2 MB), and a sensor that
+  // late has left every closed loop long before.
+  const double ms = n.numberIn("latency_ms", 0.0, kMaxLatencyMs);
   const double us = ms * 1e3;
   if (std::abs(us - std::round(us)) > 1e-6) {
     std::ostringstream m;
@@ -96,10 +100,10 @@ std::string defaultTimingMisfit(const SensorTiming& t, TimeUs step_us) {
   return "";
 }
 
-SensorTiming loadSensorTiming(const ConfigNode& node, TimeUs step_us) {
+SensorTiming loadSensorTiming(const ConfigNode& node, TimeUs step_us, const SensorTiming& defaults) {
   if (step_us <= 0) throw InputError(node.file(), node.path(), "physics step must be positive, found " + std::to_string(step_us) + " us");
   node.allowOnly({"ft", "tactile", "camera", "controller", "fusion"});
-  SensorTiming t;
+  SensorTiming t = defaults;
   struct Sensor {
     const char* key;
     TimeUs* period;

@@ -7,7 +7,8 @@
 //   fusion:     {latency_ms}
 // A period (given or 1/rate) must be a positive whole number of microseconds and a whole number of
 // physics steps (step_us): a sensor sampled between ticks cannot exist in a fixed-step twin.
-// Latencies must be whole microseconds and >= 0.
+// Latencies must be whole microseconds in [0, 1 s]: every capture waits in memory until it is
+// delivered, so a longer one would only hold frames that no consumer reads in time.
 #include <string>
 
 #include "core/config.h"
@@ -15,10 +16,10 @@
 
 namespace twin {
 
-/// Reads `node` (the map holding the keys above). step_us: the physics step, > 0.
-/// Throws InputError naming file, field and line on unknown keys, non-positive or
-/// unrepresentable rates, and negative latencies.
-SensorTiming loadSensorTiming(const ConfigNode& node, TimeUs step_us);
+/// Reads `node` (the map holding the keys above) over `defaults` (what an absent key keeps, e.g. an
+/// F/T preset's own period). step_us: the physics step, > 0. Throws InputError naming file, field
+/// and line on unknown keys, non-positive or unrepresentable rates, and negative latencies.
+SensorTiming loadSensorTiming(const ConfigNode& node, TimeUs step_us, const SensorTiming& defaults = {});
 
 /// Why `t` (the defaults, when a scenario gives no `sensors.timing`) cannot run on a physics step of
 /// `step_us`: the first period or phase that is not a whole number of steps, with the key that would

@@ -60,8 +60,31 @@ SensorRigSettings loadSensorRigSettings(const ConfigNode& n, TimeUs step_us) {
   n.allowOnly({"timing", "camera_enabled", "camera", "lights", "object_appearance", "tactile", "ft"});
   SensorRigSettings s = defaultSensorRigSettings();
   s.camera_enabled = n.boolean("camera_enabled", true);
-  if (auto t = n.optionalMap("timing")) s.timing = loadSensorTiming(*t, step_us);
-  else if (const std::string misfit = defaultTimingMisfit(s.timing, step_us); !misfit.empty()) n.fail("timing", misfit);
+  // The F/T preset first: the FT 300 streams at its own 100 Hz, and the timing's checks (a phase
+  // below the period, a period of whole physics steps) must see the period it will run at.
+  std::optional<ConfigNode> ft_node = n.optionalMap("ft");
+  bool ft300 = false;
+  if (ft_node) {
+    ft_node->allowOnly({"preset", "age_years"});
+    ft300 = ft_node->choice("preset", "ati_mini45", {"ati_mini45", "robotiq_ft300"}) == "robotiq_ft300";
+    s.ft = ft300 ? ftParamsRobotiqFt300() : FtSensorParams{};
+    s.ft = agedFtParams(s.ft, ft_node->numberIn("age_years", 0.0, 0.0, 50.0));
+  }
+  // The FT 300's noise figures are its 100 Hz stream's: read at the default 2 kHz, 20 independent
+  // samples per 10 ms would average 4.5 times below the sheet's noise. Its F/T period is 10 ms
+  // then, unless the scenario's timing sets one.
+  SensorTiming timing_defaults;
+  if (ft300) timing_defaults.ft_period_us = 10'000;
+  if (auto t = n.optionalMap("timing")) {
+    s.timing = loadSensorTiming(*t, step_us, timing_defaults);
+  } else if (const std::string misfit = defaultTimingMisfit(timing_defaults, step_us); !misfit.empty()) {
+    if (ft300 && timing_defaults.ft_period_us % step_us != 0)
+      ft_node->fail("preset", "the FT 300's 100 Hz is not a whole number of physics steps of " + std::to_string(step_us) +
+                                  " us: set sensors.timing.ft.period_us");
+    n.fail("timing", misfit);
+  } else {
+    s.timing = timing_defaults;
+  }
   if (auto c = n.optionalMap("camera")) {
     s.camera = sensors::loadCameraSettings(*c);
     if (!c->has("position_m")) s.camera.X_WC = defaultCameraPose();
@@ -85,23 +108,6 @@ SensorRigSettings loadSensorRigSettings(const ConfigNode& n, TimeUs step_us) {
     look.specular = static_cast<float>(a->numberIn("specular", look.specular, 0.0, 1.0));
   }
   if (auto t = n.optionalMap("tactile")) s.gelsight = loadGelSightParams(*t);
-  if (auto f = n.optionalMap("ft")) {
-    f->allowOnly({"preset", "age_years"});
-    const std::string preset = f->choice("preset", "ati_mini45", {"ati_mini45", "robotiq_ft300"});
-    s.ft = preset == "robotiq_ft300" ? ftParamsRobotiqFt300() : FtSensorParams{};
-    s.ft = agedFtParams(s.ft, f->numberIn("age_years", 0.0, 0.0, 50.0));
-    // The FT 300 streams at 100 Hz and its noise figures are that stream's: read at the default
-    // 2 kHz, 20 independent samples per 10 ms would average 4.5 times below the sheet's noise. Its
-    // F/T period is 10 ms then, unless the scenario's timing sets one.
-    const std::optional<ConfigNode> timing = n.optionalMap("timing");
-    const std::optional<ConfigNode> ft_timing = timing ? timing->optionalMap("ft") : std::nullopt;
-    if (preset == "robotiq_ft300" && !(ft_timing && (ft_timing->has("rate_Hz") || ft_timing->has("period_us")))) {
-      s.timing.ft_period_us = 10'000;
-      if (s.timing.ft_period_us % step_us != 0)
-        f->fail("preset", "the FT 300's 100 Hz is not a whole number of physics steps of " + std::to_string(step_us) +
-                              " us: set sensors.timing.ft.period_us");
-    }
-  }
   return s;
 }
 

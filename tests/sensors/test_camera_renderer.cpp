@@ -255,6 +255,15 @@ rgb: {light_scale: 0.4, illuminant_K: 4000}
   expectError("depth: {max_disparity_px: 1}", "field 'depth.max_disparity_px'");
   expectError("hfov_deg: 10\nresolution: [4096, 2304]", "field 'hfov_deg'");
   EXPECT_NO_THROW(loadCameraSettings(ConfigNode::loadString("depth: {enabled: false, max_range_m: 0.1}", "camera.yaml")));
+  // Clip planes that miss the depth range (6 m by default; 0.16 m at the nearest).
+  expectError("near_m: 7\nfar_m: 9", "field 'near_m': the clip planes [near_m 7, far_m 9] m miss the depth range");
+  expectError("far_m: 0.15", "field 'far_m'");
+  EXPECT_NO_THROW(loadCameraSettings(ConfigNode::loadString("far_m: 0.3", "camera.yaml")));  // cuts the depth, as asked
+  // Looking straight down with the default up (z): the roll is undefined; an up across the view fixes it.
+  expectError("position_m: [0, 0, 0.5]\nlook_at_m: [0, 0, 0]", "field 'up': the default [0, 0, 1] is parallel to the view");
+  expectError("position_m: [0, 0, 0.5]\nlook_at_m: [0, 0, 0]\nup: [0, 0, -2]", "field 'up': is parallel");
+  EXPECT_NO_THROW(
+      loadCameraSettings(ConfigNode::loadString("position_m: [0, 0, 0.5]\nlook_at_m: [0, 0, 0]\nup: [1, 0, 0]", "camera.yaml")));
   expectError("depth: {specular_grazing_deg: 5}", "field 'depth.specular_grazing_deg': specular_mirror_deg (12) must be "
                                                   "below specular_grazing_deg (5)");
 }

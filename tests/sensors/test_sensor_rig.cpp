@@ -368,6 +368,21 @@ TEST(SensorRig, ScenarioSensorSectionIsValidatedWithFieldNames) {
                                                          "  ft: {preset: robotiq_ft300}\n", "s.yaml").map("sensors"),
                                   500).timing.ft_period_us,
             1000);  // unless the timing says otherwise
+  // The timing's checks see that 10 ms: a phase within it, a physics step that divides it.
+  const SensorRigSettings phased = loadSensorRigSettings(
+      ConfigNode::loadString("sensors:\n  timing: {ft: {phase_us: 5000}}\n  ft: {preset: robotiq_ft300}\n", "s.yaml")
+          .map("sensors"),
+      500);
+  EXPECT_EQ(phased.timing.ft_period_us, 10'000);
+  EXPECT_EQ(phased.timing.ft_phase_us, 5000);
+  EXPECT_EQ(loadSensorRigSettings(ConfigNode::loadString("sensors:\n  timing: {tactile: {latency_ms: 10}}\n"
+                                                         "  ft: {preset: robotiq_ft300}\n", "s.yaml").map("sensors"),
+                                  500).timing.ft_period_us,
+            10'000);  // a timing section that leaves the F/T alone keeps the preset's period
+  EXPECT_NE(bad("sensors:\n  timing: {ft: {phase_us: 10000}}\n  ft: {preset: robotiq_ft300}\n").find("below the period (10000 us)"),
+            std::string::npos);
+  EXPECT_EQ(bad("sensors:\n  ft: {preset: robotiq_ft300}\n  tactile: {}\n"), "");
+  EXPECT_NE(bad("sensors:\n  timing: {ft: {latency_ms: 1000.5}}\n").find("sensors.timing.ft.latency_ms"), std::string::npos);
   EXPECT_EQ(SensorRigSettings{}.timing.ft_period_us, 500);  // the default (Mini45-class) sensor: 2 kHz
   EXPECT_NE(bad("sensors:\n  object_appearance: {specular: 1.5}\n").find("sensors.object_appearance.specular"), std::string::npos);
   EXPECT_NE(bad("sensors:\n  object_appearance: {albedo: [1, 2, 0]}\n").find("[0, 1] (linear RGB)"), std::string::npos);
@@ -426,6 +441,8 @@ TEST(SensorRig, DefaultTimingThatMissesThePhysicsStepIsAnError) {
   EXPECT_NE(m.find("sensors.timing.tactile"), std::string::npos) << m;  // 33 ms is not whole 2 ms steps
   EXPECT_EQ(error("physics: {rate_hz: 1000}\nsensors:\n  timing: {ft: {period_us: 1000}}\n"), "");
   EXPECT_EQ(error("physics: {rate_hz: 4000}\n"), "");
+  // The FT 300's own 10 ms fits a 1 ms step (the 2 kHz default would not).
+  EXPECT_EQ(error("physics: {rate_hz: 1000}\nsensors: {ft: {preset: robotiq_ft300}}\n"), "");
   const SensorRigSettings fits = sensorRigSettingsFor(parseScenario(ConfigNode::loadString("physics: {rate_hz: 4000}\n", "s.yaml")));
   EXPECT_EQ(fits.timing.ft_period_us, 500);
 }
