@@ -41,7 +41,7 @@ class TactileCostProbe : public StepListener {
         pads_{GelSightModel(settings.gelsight, Rng(1).substream("tactile_left"), 0),
               GelSightModel(settings.gelsight, Rng(1).substream("tactile_right"), 1)} {}
   void start(const GraspScene& scene) override {
-    for (int f = 0; f < 2; ++f) inputs_[f] = std::make_unique<PadContactInput>(scene, f, settings_.gelsight.grid);
+    for (int f = 0; f < 2; ++f) inputs_[f] = std::make_unique<PadContactInput>(scene, f);
   }
   void afterStep(const GraspScene& scene, TimeUs now_us) override {
     const SensorTiming& t = settings_.timing;

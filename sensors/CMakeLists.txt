@@ -16,7 +16,7 @@ add_library(twin_sensors ${TWIN_SENSORS_SOURCES})
 # the project stays at the build type's level.
 set(TWIN_SENSORS_VECTOR_SOURCES contact_cells.cpp image_noise.cpp tactile_block_mask.cpp tactile_features.cpp
   tactile_feature_rows.cpp tactile_heightmap.cpp tactile_rasterizer.cpp tactile_render.cpp gelsight_model.cpp
-  gelsight_markers.cpp d435i_rows.cpp winkler_gel.cpp)
+  gelsight_markers.cpp d435i_rows.cpp winkler_gel.cpp field_load_share.cpp)
 set_source_files_properties(${TWIN_SENSORS_VECTOR_SOURCES}
   PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off>")
 # vector_clones.h's x86-64-v4 clones have FMA instructions: only -ffp-contract=off keeps them from

@@ -271,44 +271,60 @@ void GelSightModel::renderImage(std::vector<std::uint8_t>& rgb, bool with_noise)
   stage_ms_.image = msSince(clock);
 }
 
+void GelSightModel::pressUnderLoad(const TactileContactInput& contact, double load_N) {
+  // The surface is the object's shape, and the gel is pressed as far as the load takes it. Only
+  // gaps below the approach are pressed, and most presses sink the gel well under 1 mm: the shape
+  // is rasterised up to that gap first, and again up to the gel's thickness when nothing was within
+  // 1 mm or the approach reached it. Each frame is its input's function alone.
+  const TactileGrid& g = params_.grid;
+  const double t_gel = params_.gel.thickness_mm;
+  constexpr double kFirstReachMm = 1.0;
+  // The thin layer's shear and slopes are interpolated after the solve, for the pixels it pressed
+  // only (in the grasp about half of those within reach). An elastic gel's solved contact may
+  // differ from the rasterised one, so its attributes come first.
+  for (double reach = std::min(kFirstReachMm, t_gel);; reach = t_gel) {
+    rasterizeDepth(g, contact, 2 * t_gel, truth_.depth_mm, truth_.contact_box, reach, true, raster_scratch_);
+    if (elastic_) {
+      interpolateWinnersAttributes(g, truth_.depth_mm, truth_.contact_box, raster_scratch_, shear_x_, shear_y_, &slopes_);
+    }
+    if (truth_.contact_box.empty() && reach < t_gel) continue;
+    if (elastic_) {
+      const ElasticPress r = elastic_->pressWithLoad(truth_.depth_mm, truth_.contact_box, reach, load_N);
+      truth_.approach_mm = r.approach_mm;
+      truth_.solver_iterations = r.iterations;
+      truth_.solver_converged = r.converged;
+    } else {
+      truth_.approach_mm = carryLoadOnWinklerGel(truth_.depth_mm, g.width_px, truth_.contact_box, reach, t_gel, load_N,
+                                                 defaultNormalForceK(params_.gel), g.mm_per_px * g.mm_per_px);
+    }
+    truth_.reach_mm = reach;
+    if (truth_.approach_mm < reach || reach >= t_gel) break;
+  }
+  if (!elastic_)
+    interpolateWinnersAttributes(g, truth_.depth_mm, truth_.contact_box, raster_scratch_, shear_x_, shear_y_, &slopes_);
+  truth_.field_load_N = load_N;
+}
+
 void GelSightModel::indent(const TactileContactInput& contact) {
   const TactileGrid& g = params_.grid;
-  const int W = g.width_px;
   const double t_gel = params_.gel.thickness_mm;
-  truth_.approach_mm = truth_.reach_mm = 0;
+  truth_.approach_mm = truth_.reach_mm = truth_.field_load_N = 0;
   truth_.solver_iterations = 0;
   truth_.solver_converged = true;
   if (contact.normal_load_N >= 0) {
-    // A known load: the surface is the object's shape, and the gel is pressed as far as the load
-    // takes it. Only gaps below the approach are pressed, and most presses sink the gel well under
-    // 1 mm: the shape is rasterised up to that gap first, and again up to the gel's thickness when
-    // nothing was within 1 mm or the approach reached it. Each frame is its input's function alone.
-    constexpr double kFirstReachMm = 1.0;
-    // The thin layer's shear and slopes are interpolated after the solve, for the pixels it pressed
-    // only (in the grasp about half of those within reach). An elastic gel's solved contact may
-    // differ from the rasterised one, so its attributes come first.
-    for (double reach = std::min(kFirstReachMm, t_gel);; reach = t_gel) {
-      rasterizeDepth(g, contact, 2 * t_gel, truth_.depth_mm, truth_.contact_box, reach, true, raster_scratch_);
-      if (elastic_) {
-        interpolateWinnersAttributes(g, truth_.depth_mm, truth_.contact_box, raster_scratch_, shear_x_, shear_y_,
-                                     &slopes_);
-      }
-      if (truth_.contact_box.empty() && reach < t_gel) continue;
-      if (elastic_) {
-        const ElasticPress r = elastic_->pressWithLoad(truth_.depth_mm, truth_.contact_box, reach, contact.normal_load_N);
-        truth_.approach_mm = r.approach_mm;
-        truth_.solver_iterations = r.iterations;
-        truth_.solver_converged = r.converged;
-      } else {
-        truth_.approach_mm = carryLoadOnWinklerGel(truth_.depth_mm, W, truth_.contact_box, reach, t_gel,
-                                                   contact.normal_load_N, defaultNormalForceK(params_.gel),
-                                                   g.mm_per_px * g.mm_per_px);
-      }
-      truth_.reach_mm = reach;
-      if (truth_.approach_mm < reach || reach >= t_gel) break;
+    pressUnderLoad(contact, contact.normal_load_N);
+    // A press that reaches the field's edge inside a wider load window may carry part of the load
+    // outside the field: pressed again under the field's share (a contact within the field keeps
+    // its first press, bit for bit).
+    const PixelBox& b = truth_.contact_box;
+    const Eigen::Vector2d& window = contact.load_window_half_mm;
+    const bool wider = window.x() > 0.5 * g.widthMm() || window.y() > 0.5 * g.heightMm();
+    const bool at_edge = !b.empty() && (b.u0 == 0 || b.v0 == 0 || b.u1 == g.width_px - 1 || b.v1 == g.height_px - 1);
+    if (wider && at_edge && contact.normal_load_N > 0) {
+      const double share =
+          fieldLoadShare(g, contact, window, t_gel, defaultNormalForceK(params_.gel), load_share_scratch_);
+      if (share < 1) pressUnderLoad(contact, share * contact.normal_load_N);
     }
-    if (!elastic_)
-      interpolateWinnersAttributes(g, truth_.depth_mm, truth_.contact_box, raster_scratch_, shear_x_, shear_y_, &slopes_);
     return;
   }
   rasterizeIndentation(g, contact, t_gel, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box, 0.0, &slopes_,

@@ -40,6 +40,7 @@
 #include "core/time.h"
 #include "sensors/contact_cells.h"
 #include "sensors/elastic_imprint.h"
+#include "sensors/field_load_share.h"
 #include "sensors/tactile_features.h"
 #include "sensors/tactile_heightmap.h"
 #include "sensors/tactile_render.h"
@@ -107,6 +108,9 @@ struct GelSightTruth {
   /// object's shape, the input's z, is `gap` from it) and the gap up to which the shape was
   /// rasterised (1 mm first, the gel's thickness when delta reached that far). 0 in depth mode.
   double approach_mm = 0, reach_mm = 0;
+  /// Under a given load: the part of it the field carries (N): all of it, unless the contact runs
+  /// past the field's edge inside a wider load window (TactileContactInput::load_window_half_mm).
+  double field_load_N = 0;
   /// Elastic models only: the contact solver's iterations and whether it met its tolerance.
   int solver_iterations = 0;
   bool solver_converged = true;
@@ -130,7 +134,10 @@ class GelSightModel {
   /// One frame captured at capture_us (non-decreasing) of the given contact.
   TactileMsg sense(TimeUs capture_us, const TactileContactInput& contact);
 
-  /// Changes the degradation (worn patches and dead pixels are re-drawn from the pad's rng).
+  /// Changes the degradation (worn patches and dead pixels are re-drawn from the pad's rng). The
+  /// pipeline keeps the reference frame it took at construction, and the dead pixels it learned
+  /// from it, as a pad degraded in service is read against its last calibration: pixels that died
+  /// since are not corrected, LEDs dimmed since read as shallower presses.
   void setDegradation(const TactileDegradation& d);
   /// Sets the pipeline's k_gel, e.g. from calibrateNormalForce.
   void setNormalForceK(double k_N_per_mm3) { features_.params().normal_force_k_N_per_mm3 = k_N_per_mm3; }
@@ -151,6 +158,8 @@ class GelSightModel {
   void computeMarkerPositions(const TactileContactInput& contact);
   /// The indentation stage: truth_.depth_mm and contact_box from the input, by the contact model.
   void indent(const TactileContactInput& contact);
+  /// indent's press under a known load: the gel sunk until the field carries load_N.
+  void pressUnderLoad(const TactileContactInput& contact, double load_N);
   /// The gel's slopes from the surface's normals (when the input has them), spread as the depth is.
   void spreadSlopes(const TactileContactInput& contact, double sigma_px);
   Eigen::Vector2d objectShiftAt(int pixel, double x_mm, double y_mm, bool per_vertex) const;
@@ -182,6 +191,7 @@ class GelSightModel {
   // slope_box_); used by the shading when smooth_slopes_.
   PenetrationSlopes slopes_, gel_slopes_;
   RasterScratch raster_scratch_;
+  FieldLoadShareScratch load_share_scratch_;
   ContactCells cells_;  // this frame's, kept to reuse the memory
   PixelBox slope_box_;
   bool smooth_slopes_ = false;

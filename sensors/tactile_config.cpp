@@ -22,6 +22,43 @@ Eigen::Vector3d vec3(const ConfigNode& n, const char* key, const Eigen::Vector3d
   return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
+// The tracker finds each marker as the dark-weighted centroid within marker_search_radius_mm of its
+// rest position: a neighbour's dot inside that window pulls the centroid toward itself (and turns
+// the shear's sign), so the grid's pitch must keep every neighbour's dot out of it. Blamed on the
+// first key given among those that set the pitch, the window and the dot.
+void checkMarkerLayout(const ConfigNode& node, const GelSightParams& p) {
+  const TactileOptics& o = p.optics;
+  if (o.marker_rows == 0 || o.marker_cols == 0) return;
+  const double pitch_x = p.grid.widthMm() / o.marker_cols, pitch_y = p.grid.heightMm() / o.marker_rows;
+  const double reach = p.pipeline.marker_search_radius_mm + o.marker_radius_mm;
+  const double pitch = std::min(pitch_x, pitch_y);
+  std::ostringstream m;
+  m << std::setprecision(4);
+  const char* problem = nullptr;
+  if (o.marker_radius_mm > p.pipeline.marker_search_radius_mm) {
+    m << "the markers' dots (marker_radius_mm " << o.marker_radius_mm << ") must fit the tracker's window "
+      << "(pipeline.marker_search_radius_mm " << p.pipeline.marker_search_radius_mm << ")";
+    problem = "radius";
+  } else if (pitch < reach) {
+    m << "the marker grid's pitch, " << pitch << " mm (" << (pitch_x < pitch_y ? "field width / marker_cols" : "field height / marker_rows")
+      << "), must be at least pipeline.marker_search_radius_mm + optics.marker_radius_mm = " << reach
+      << " mm, or the tracker's window around a marker takes in its neighbour's dot: fewer markers, a smaller dot or search radius";
+    problem = "pitch";
+  }
+  if (!problem) return;
+  const auto optics = node.optionalMap("optics");
+  const auto pipeline = node.optionalMap("pipeline");
+  const char* count = pitch_x < pitch_y ? "marker_cols" : "marker_rows";
+  if (optics && problem[0] == 'p' && optics->has(count)) optics->fail(count, m.str());
+  if (optics && optics->has("marker_radius_mm")) optics->fail("marker_radius_mm", m.str());
+  if (pipeline && pipeline->has("marker_search_radius_mm")) pipeline->fail("marker_search_radius_mm", m.str());
+  if (optics && optics->has(count)) optics->fail(count, m.str());
+  // A field made small enough to crowd the default markers.
+  const ConfigNode grid = node.map("grid");
+  const char* side = pitch_x < pitch_y ? "width_px" : "height_px";
+  grid.fail(grid.has(side) ? side : "mm_per_px", m.str());
+}
+
 }  // namespace
 
 std::optional<GelContactModel> gelContactModelNamed(const std::string& name) {
@@ -123,7 +160,9 @@ GelSightParams loadGelSightParams(const ConfigNode& node) {
     d.worn_patch_radius_mm = n->numberIn("worn_patch_radius_mm", d.worn_patch_radius_mm, 0.0, 50.0);
     d.worn_patch_sensitivity = n->numberIn("worn_patch_sensitivity", d.worn_patch_sensitivity, 0.0, 1.0);
     d.blur_sigma_px = n->numberIn("blur_sigma_px", d.blur_sigma_px, 0.0, 10.0);
-    d.dead_pixel_fraction = n->numberIn("dead_pixel_fraction", d.dead_pixel_fraction, 0.0, 1.0);
+    // At most half: the pipeline's defective-pixel correction learns from a reference frame that is
+    // not mostly black (sensors/dead_pixel_map.h: more would read as LEDs off, and it would correct nothing).
+    d.dead_pixel_fraction = n->numberIn("dead_pixel_fraction", d.dead_pixel_fraction, 0.0, 0.5);
     d.recalibration_depth_offset_mm = n->numberIn("recalibration_depth_offset_mm", d.recalibration_depth_offset_mm, -5.0, 5.0);
   }
   // The spreading is a Gaussian of spread_sigma_mm on the pixel grid, whose kernel stops at 3 sigma
@@ -139,6 +178,7 @@ GelSightParams loadGelSightParams(const ConfigNode& node) {
     if (gel && gel->has("spread_sigma_mm")) gel->fail("spread_sigma_mm", m.str());
     node.map("grid").fail("mm_per_px", m.str());
   }
+  checkMarkerLayout(node, p);
   return p;
 }
 

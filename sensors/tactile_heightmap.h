@@ -51,6 +51,11 @@ struct TactileContactInput {
   /// When not given (< 0), the gel's depth is the surface's own penetration max(0, -z): a press of
   /// known depth.
   double normal_load_N = -1;
+  /// With a load: the half extents (G, mm, about its origin) of the surface that carries it, e.g.
+  /// the pad's face, when that is larger than the field. A contact that runs past the field's edge
+  /// then presses the field under its share of the load only (sensors/field_load_share.h). Zero:
+  /// the field carries the whole load.
+  Eigen::Vector2d load_window_half_mm = Eigen::Vector2d::Zero();
   /// Used when shear_G_mm is empty: the object's rigid in-plane motion over the pad, which the model
   /// integrates from the moment contact begins. Rotation is about G's z axis through its origin.
   Eigen::Vector2d surface_velocity_G_mm_s = Eigen::Vector2d::Zero();

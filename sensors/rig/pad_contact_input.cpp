@@ -15,8 +15,7 @@ constexpr double kDepthWindow_mm = 6.0;
 constexpr int kRefinement = 4;                    // 16 curved sub-triangles per facet
 }  // namespace
 
-PadContactInput::PadContactInput(const GraspScene& scene, int finger, const TactileGrid& field)
-    : finger_(finger), field_half_width_mm_(0.5 * field.widthMm()), field_half_height_mm_(0.5 * field.heightMm()) {
+PadContactInput::PadContactInput(const GraspScene& scene, int finger) : finger_(finger) {
   const std::size_t n = static_cast<std::size_t>(scene.object().nodeCount());
   node_load_N_.assign(n, -1.0);
   first_contact_G_mm_.assign(n, Eigen::Vector2f::Constant(std::numeric_limits<float>::quiet_NaN()));
@@ -54,18 +53,19 @@ const TactileContactInput& PadContactInput::build(const GraspScene& scene) {
   nodes_G_mm_.resize(node_load_N_.size());
   for (std::size_t k = 0; k < nodes_G_mm_.size(); ++k) nodes_G_mm_[k] = X_GW * body.nodePosition(static_cast<int>(k)) * 1e3;
   // The pad face as the simulation realises it: the mean plane of the touching nodes. The gel's
-  // load: the touching nodes inside its field (the pad is larger than the gel).
+  // load: every touching node's, over the whole face; the model presses its field under the share
+  // of it that falls there (sensors/field_load_share.h), not node by node (they are ~10 mm apart).
   double face_sum = 0, load = 0;
   int touching = 0;
   for (std::size_t k = 0; k < node_load_N_.size(); ++k) {
     if (node_load_N_[k] < 0) continue;
-    const Eigen::Vector3d& p = nodes_G_mm_[k];
-    face_sum += p.z();
+    face_sum += nodes_G_mm_[k].z();
     ++touching;
-    if (std::abs(p.x()) < field_half_width_mm_ && std::abs(p.y()) < field_half_height_mm_) load += node_load_N_[k];
+    load += node_load_N_[k];
   }
   const double face_mm = touching > 0 ? face_sum / touching : 0.0;
   input_.normal_load_N = std::max(0.0, load);
+  input_.load_window_half_mm = 0.5 * Eigen::Vector2d(kPadFaceWidthMm, kPadFaceHeightMm);
 
   input_.vertices_G_mm.clear();
   input_.triangles.clear();

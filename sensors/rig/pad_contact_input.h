@@ -11,8 +11,9 @@
 //   this pad), refined into curved PN triangles (sensors/rig/pn_triangles.h). Between touching
 //   nodes the curved patches round the facets as the undeformed shape would, so they may dip below
 //   the face: the gel is pressed by that shape, as if the object were rigid at the gel's scale;
-// - the normal load: the simulated contact forces of the touching nodes inside the gel's field,
-//   along the gel's normal (the pad is larger than the gel).
+// - the normal load: the simulated contact forces of all the touching nodes, along the gel's
+//   normal, carried by the pad's whole face; the model presses its field under the share that
+//   falls inside it (sensors/field_load_share.h).
 #include <Eigen/Geometry>
 #include <vector>
 
@@ -22,10 +23,14 @@
 namespace twin {
 class GraspScene;
 
+/// The pad's face (docs/robot.md), in G: 20.75 mm along x, 25.25 mm along y (the pad link's z).
+/// The gel over it carries the load; a tactile field must fit inside it.
+constexpr double kPadFaceWidthMm = 20.75, kPadFaceHeightMm = 25.25;
+
 class PadContactInput {
  public:
-  /// finger 0 = left, 1 = right; field: the gel's sensing area (its grid), centred on G's origin.
-  PadContactInput(const GraspScene& scene, int finger, const TactileGrid& field);
+  /// finger 0 = left, 1 = right.
+  PadContactInput(const GraspScene& scene, int finger);
   /// The pad frame X_WG now.
   Eigen::Isometry3d padFrame(const GraspScene& scene) const;
   /// The contact input at the scene's current state (call at most once per physics step: it also
@@ -34,7 +39,6 @@ class PadContactInput {
 
  private:
   int finger_;
-  double field_half_width_mm_, field_half_height_mm_;
   std::vector<double> node_load_N_;                  // per node: normal force from this pad, < 0 = no contact
   std::vector<Eigen::Vector3d> nodes_G_mm_;          // per node: position in G at this build
   std::vector<Eigen::Vector2f> first_contact_G_mm_;  // per node; NaN when not in contact

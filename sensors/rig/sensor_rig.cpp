@@ -53,7 +53,7 @@ SensorRig::~SensorRig() {
 
 void SensorRig::start(const GraspScene& scene) {
   wrench_ = std::make_unique<SceneWrench>(scene);
-  for (int f = 0; f < 2; ++f) pad_inputs_[f] = std::make_unique<PadContactInput>(scene, f, settings_.gelsight.grid);
+  for (int f = 0; f < 2; ++f) pad_inputs_[f] = std::make_unique<PadContactInput>(scene, f);
   if (camera_) render_ = std::make_unique<SceneRender>(scene, settings_.lights, settings_.object_appearance);
 }
 

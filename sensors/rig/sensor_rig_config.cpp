@@ -1,9 +1,12 @@
 #include "sensors/rig/sensor_rig_config.h"
 
+#include <iomanip>
 #include <optional>
+#include <sstream>
 
 #include "core/error.h"
 #include "sensors/camera_config.h"
+#include "sensors/rig/pad_contact_input.h"
 #include "sensors/sensor_timing_config.h"
 #include "sensors/tactile_config.h"
 
@@ -107,7 +110,21 @@ SensorRigSettings loadSensorRigSettings(const ConfigNode& n, TimeUs step_us) {
     look.albedo = Eigen::Vector3f(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
     look.specular = static_cast<float>(a->numberIn("specular", look.specular, 0.0, 1.0));
   }
-  if (auto t = n.optionalMap("tactile")) s.gelsight = loadGelSightParams(*t);
+  if (auto t = n.optionalMap("tactile")) {
+    s.gelsight = loadGelSightParams(*t);
+    // The camera images the gel on the pad's face: a field wider than the face would image nothing.
+    const TactileGrid& g = s.gelsight.grid;
+    const bool too_wide = g.widthMm() > kPadFaceWidthMm + 1e-9, too_tall = g.heightMm() > kPadFaceHeightMm + 1e-9;
+    if (too_wide || too_tall) {
+      std::ostringstream m;
+      m << std::setprecision(4) << "the field, " << g.width_px << " x " << g.height_px << " px at " << g.mm_per_px
+        << " mm/px = " << g.widthMm() << " x " << g.heightMm() << " mm, must fit the pad's " << kPadFaceWidthMm << " x "
+        << kPadFaceHeightMm << " mm face (docs/robot.md): fewer pixels or a finer mm_per_px";
+      const ConfigNode grid = t->map("grid");
+      const char* count = too_wide ? "width_px" : "height_px";
+      grid.fail(grid.has(count) ? count : "mm_per_px", m.str());
+    }
+  }
   return s;
 }
 

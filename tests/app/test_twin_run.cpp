@@ -219,7 +219,7 @@ TEST(TwinRun, DumpSaysWhichStreamStayedEmpty) {
   const fs::path scenario = writeShortScenario(dir);
   std::string out;
   ASSERT_EQ(runTwin("run " + scenario.string() + " --set sensors.camera_enabled=false --set "
-                    "sensors.timing.ft.latency_ms=100000 --out " + (dir / "o").string() + " --dump " + (dir / "d").string(),
+                    "sensors.timing.ft.period_us=3600000000 --out " + (dir / "o").string() + " --dump " + (dir / "d").string(),
                     &out),
             0)
       << out;

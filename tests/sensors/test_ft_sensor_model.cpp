@@ -190,10 +190,18 @@ TEST(FtSensor, LowPassAttenuatesAboveCutoff) {
     if (k > 2000) peak = std::max(peak, std::abs(fx));
   }
   EXPECT_LT(peak, 0.3);  // a one-pole at 50 Hz passes ~0.1 of a 500 Hz tone (discrete: somewhat more)
-  FtSensorModel dc(p, Rng(1));
-  double y = 0;
-  for (int k = 0; k < 400; ++k) y = dc.sample(k * 500, Eigen::Vector3d(2, 0, 0), Eigen::Vector3d::Zero()).force_S_N.x();
-  EXPECT_NEAR(y, 2.0, 1e-6);
+  // A step from 0 to 2 N: the exact one-pole response 2 (1 - (1 - alpha)^k) after k samples of
+  // 500 us, alpha = 1 - exp(-2 pi 50 Hz 500 us), and unit gain at DC. (A constant input alone
+  // cannot test the filter: its first sample sets the state to the input.)
+  FtSensorModel step(p, Rng(1));
+  step.sample(0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  const double alpha = 1 - std::exp(-2 * M_PI * 50 * 500e-6);
+  for (int k = 1; k <= 400; ++k) {
+    const double y = step.sample(k * 500, Eigen::Vector3d(2, 0, 0), Eigen::Vector3d::Zero()).force_S_N.x();
+    if (k == 1 || k == 10 || k == 400) {
+      EXPECT_NEAR(y, 2 * (1 - std::pow(1 - alpha, k)), 1e-9) << "sample " << k;
+    }
+  }
 }
 
 TEST(FtSensor, SameSeedSameOutputDifferentSeedDifferent) {

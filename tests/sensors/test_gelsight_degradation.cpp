@@ -154,6 +154,30 @@ TEST(GelSightDegradation, WornPatchesReduceContrastLocallyAndAreSeeded) {
   std::printf("patches: integral %.3f vs healthy %.3f mm3\n", a.diagnostics().indentation_integral_mm3,
               healthy.diagnostics().indentation_integral_mm3);
   EXPECT_LT(a.diagnostics().indentation_integral_mm3, 0.97 * healthy.diagnostics().indentation_integral_mm3);
+  // Locally: of the pressed pixels, those under a patch change and the others keep the healthy
+  // pad's values exactly (same seed, same noise); three 3 mm patches cover at most 28 % of the
+  // 20.3 x 15.2 mm field. Another seed wears other places.
+  GelSightModel other_seed(withDegradation(d), Rng(5)), healthy5(GelSightParams{}, Rng(5));
+  const TactileMsg mo = other_seed.sense(0, c), mh5 = healthy5.sense(0, c);
+  const auto changed = [](const TactileMsg& worn, const TactileMsg& ok) {
+    std::vector<char> out(worn.rgb.size() / 3);
+    for (std::size_t i = 0; i < out.size(); ++i)
+      out[i] = worn.rgb[3 * i] != ok.rgb[3 * i] || worn.rgb[3 * i + 1] != ok.rgb[3 * i + 1] || worn.rgb[3 * i + 2] != ok.rgb[3 * i + 2];
+    return out;
+  };
+  const std::vector<char> worn4 = changed(ma, mh), worn5 = changed(mo, mh5);
+  int pressed = 0, pressed_changed = 0, all_changed = 0, differ = 0;
+  for (std::size_t i = 0; i < worn4.size(); ++i) {
+    all_changed += worn4[i];
+    differ += worn4[i] != worn5[i];
+    if (healthy.truth().gel_depth_mm[i] > 0.05f) ++pressed, pressed_changed += worn4[i];
+  }
+  std::printf("patches: %d of %d pressed pixels changed, %d of %zu in all; seeds 4 and 5 differ on %d\n", pressed_changed,
+              pressed, all_changed, worn4.size(), differ);
+  EXPECT_GT(pressed_changed, pressed / 10);
+  EXPECT_LT(pressed_changed, pressed * 9 / 10);
+  EXPECT_LT(all_changed, static_cast<int>(0.28 * worn4.size()));
+  EXPECT_GT(differ, all_changed / 4);
 }
 
 TEST(GelSightDegradation, BlurSoftensMarkersAndEdges) {

@@ -60,9 +60,33 @@ TEST(TactileConfig, ClearErrors) {
   EXPECT_NE(m.find("(line 1)"), std::string::npos) << m;
   m = errorOf("optics: {light_distance_mm: 3}\n");  // the default 4 mm gel, the LEDs moved in
   EXPECT_NE(m.find("field 'optics.light_distance_mm'"), std::string::npos) << m;
+  m = errorOf("degradation: {dead_pixel_fraction: 0.6}\n");  // beyond what the pipeline's correction learns
+  EXPECT_NE(m.find("field 'degradation.dead_pixel_fraction'"), std::string::npos) << m;
+  EXPECT_NE(m.find("[0, 0.5]"), std::string::npos) << m;
   m = errorOf("camera: {}\n");
   EXPECT_NE(m.find("unknown key"), std::string::npos) << m;
   EXPECT_EQ(errorOf("{}\n"), "");
+}
+
+// The tracker's window (0.9 mm) around a marker must not take in its neighbour's dot: a grid of 18
+// columns on the 20.3 mm field (1.13 mm, with 14 rows) turned the shear's sign, 36 overlapped the dots.
+TEST(TactileConfig, MarkersCrowdedIntoTheTrackersWindowAreAnError) {
+  std::string m = errorOf("optics: {marker_rows: 7, marker_cols: 18}\n");
+  EXPECT_NE(m.find("field 'optics.marker_cols'"), std::string::npos) << m;
+  EXPECT_NE(m.find("pitch, 1.127 mm (field width / marker_cols), must be at least"), std::string::npos) << m;
+  EXPECT_NE(m.find("= 1.2 mm"), std::string::npos) << m;
+  m = errorOf("optics: {marker_rows: 14}\n");  // 15.2 mm / 14 = 1.09 mm
+  EXPECT_NE(m.find("field 'optics.marker_rows'"), std::string::npos) << m;
+  m = errorOf("pipeline: {marker_search_radius_mm: 2.5}\n");  // the default 2.17 mm pitch
+  EXPECT_NE(m.find("field 'pipeline.marker_search_radius_mm'"), std::string::npos) << m;
+  m = errorOf("optics: {marker_radius_mm: 1.0}\n");
+  EXPECT_NE(m.find("field 'optics.marker_radius_mm': the markers' dots"), std::string::npos) << m;
+  m = errorOf("grid: {width_px: 16, height_px: 16}\n");  // a 1 mm field under 7 x 9 markers
+  EXPECT_NE(m.find("field 'grid.width_px'"), std::string::npos) << m;
+  m = errorOf("grid: {mm_per_px: 0.02}\n");
+  EXPECT_NE(m.find("field 'grid.mm_per_px'"), std::string::npos) << m;
+  EXPECT_EQ(errorOf("grid: {width_px: 16, height_px: 16}\noptics: {marker_rows: 0, marker_cols: 0}\n"), "");
+  EXPECT_EQ(errorOf("optics: {marker_rows: 12, marker_cols: 16}\n"), "");  // 1.27 mm pitch
 }
 
 // The gel's spreading is a Gaussian on the pixel grid whose kernel stops at 31 px (3 sigma): a

@@ -1,0 +1,105 @@
+// A pad's load is carried by its whole face, of which the tactile field images a part
+// (sensors/field_load_share.h): a field smaller than the contact is pressed under the share of the
+// load that falls inside it, so it shows the same imprint as a field that holds the whole contact,
+// and a contact inside the field keeps the whole load, bit for bit.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "sensors/field_load_share.h"
+#include "sensors/gelsight_model.h"
+
+using namespace twin;
+
+namespace {
+
+constexpr double kK = 0.05;  // N/mm^3: the default gel, 0.2 MPa / 4 mm
+const Eigen::Vector2d kPadFaceHalf(10.375, 12.625);
+
+// A 30 mm radius surface (a ball, a fruit) over the whole pad face, under load_N.
+TactileContactInput sphereOverThePad(double load_N, const Eigen::Vector2d& window) {
+  const double R = 30;
+  TactileContactInput in = makeHeightFieldMesh([&](double x, double y) { return (x * x + y * y) / (2 * R); }, -13, 13,
+                                               -13, 13, 131, 131);
+  in.normal_load_N = load_N;
+  in.load_window_half_mm = window;
+  return in;
+}
+
+GelSightParams fieldOf(int width_px, int height_px) {
+  GelSightParams p;
+  p.grid.width_px = width_px;
+  p.grid.height_px = height_px;
+  return p;
+}
+
+const GelSightTruth& pressed(GelSightModel& pad, const TactileContactInput& in) {
+  pad.sense(0, in);
+  return pad.truth();
+}
+
+}  // namespace
+
+TEST(FieldLoadShare, AFieldSmallerThanTheContactShowsTheSameImprintAsOneThatHoldsIt) {
+  // 5 N on R 30 mm: contact radius sqrt(2 R delta) = 7.9 mm with delta = sqrt(F / (pi R k)) = 1.03 mm.
+  const double F = 5.0;
+  const TactileContactInput in = sphereOverThePad(F, kPadFaceHalf);
+  GelSightModel whole_pad(fieldOf(320, 320), Rng(7));  // 20.3 x 20.3 mm: the whole contact
+  GelSightModel small_pad(fieldOf(160, 120), Rng(7));  // 10.1 x 7.6 mm, inside the contact
+  const GelSightTruth& whole = pressed(whole_pad, in);
+  const GelSightTruth& small = pressed(small_pad, in);
+  EXPECT_DOUBLE_EQ(whole.field_load_N, F);  // the contact ends inside the field
+  EXPECT_NEAR(whole.approach_mm, std::sqrt(F / (M_PI * 30 * kK)), 0.02);
+  // The small field's load: what the whole field's gel carries over the small field's pixels.
+  const int du = (320 - 160) / 2, dv = (320 - 120) / 2;
+  const double A = fieldOf(160, 120).grid.mm_per_px * fieldOf(160, 120).grid.mm_per_px;
+  double inside = 0, worst = 0, peak = 0;
+  for (int v = 0; v < 120; ++v)
+    for (int u = 0; u < 160; ++u) {
+      const double d_whole = whole.depth_mm[(v + dv) * 320 + u + du], d_small = small.depth_mm[v * 160 + u];
+      inside += d_whole;
+      worst = std::max(worst, std::abs(d_small - d_whole));
+      peak = std::max(peak, d_whole);
+    }
+  std::printf("whole field: approach %.4f mm; small field: load %.4f of %.4f N inside, approach %.4f mm, "
+              "largest depth difference %.4f of %.4f mm\n",
+              whole.approach_mm, small.field_load_N, kK * inside * A, small.approach_mm, worst, peak);
+  EXPECT_NEAR(small.field_load_N, kK * inside * A, 0.01 * kK * inside * A);
+  EXPECT_LT(small.field_load_N, 0.7 * F);  // measured 0.62 F: the pressure peaks at the centre
+  EXPECT_NEAR(small.approach_mm, whole.approach_mm, 0.01 * whole.approach_mm);
+  EXPECT_LT(worst, 0.01 * peak);
+
+  // Given no wider window, the small field carries the whole load and sinks far deeper.
+  GelSightModel no_window(fieldOf(160, 120), Rng(7));
+  EXPECT_GT(pressed(no_window, sphereOverThePad(F, Eigen::Vector2d::Zero())).approach_mm, 1.3 * whole.approach_mm);
+}
+
+TEST(FieldLoadShare, AContactInsideTheFieldKeepsTheWholeLoadBitForBit) {
+  // 2 N: contact radius 6.2 mm, inside the default 20.3 x 15.2 mm field.
+  GelSightModel with_window(GelSightParams{}, Rng(7)), without(GelSightParams{}, Rng(7));
+  const GelSightTruth& a = pressed(with_window, sphereOverThePad(2.0, kPadFaceHalf));
+  const GelSightTruth& b = pressed(without, sphereOverThePad(2.0, Eigen::Vector2d::Zero()));
+  EXPECT_EQ(a.field_load_N, 2.0);
+  EXPECT_TRUE(a.depth_mm == b.depth_mm);
+}
+
+TEST(FieldLoadShare, TheShareIsThePressureInsideTheFieldOnTheCoarseGel) {
+  // A flat 16 x 16 mm punch on a 10.1 x 7.6 mm field, pressed evenly: the share is the areas' ratio.
+  TactileContactInput in = makeHeightFieldMesh(
+      [](double x, double y) { return std::abs(x) < 8 && std::abs(y) < 8 ? 0.0 : 20.0; }, -13, 13, -13, 13, 261, 261);
+  in.normal_load_N = 1.0;
+  const TactileGrid field = fieldOf(160, 120).grid;
+  FieldLoadShareScratch scratch;
+  const double share = fieldLoadShare(field, in, kPadFaceHalf, 4.0, kK, scratch);
+  const double expected = field.widthMm() * field.heightMm() / (16.0 * 16.0);
+  std::printf("flat punch: share %.4f, areas' ratio %.4f\n", share, expected);
+  // Measured 0.3122 for 0.3015: the punch's sharp edge falls within a 0.25 mm coarse cell (the
+  // punch is 64 cells, 16.2 mm, wide there); a contact whose pressure fades at its edge, as a
+  // curved one's does, is shared far closer (the sphere above: within 0.02 %).
+  EXPECT_NEAR(share, expected, 0.05 * expected);
+  // Nothing within the gel's reach: the field keeps the load (there is no pressure to share).
+  for (Eigen::Vector3f& p : in.vertices_G_mm) p.z() += 10.f;
+  EXPECT_EQ(fieldLoadShare(field, in, kPadFaceHalf, 4.0, kK, scratch), 1.0);
+}
