@@ -63,6 +63,12 @@ void warnAboutEarlierDump(const std::string& dump_dir) {
 }
 
 #ifdef TWIN_HAVE_SENSORS
+/// The dump's name stamps for an episode of at most max_s, from its fastest image stream.
+DumpStampWidths stampWidths(const SensorRigSettings& sensors, double max_s) {
+  const TimeUs tactile = sensors.timing.tactile_period_us;
+  return dumpStampWidthsFor(max_s, sensors.camera_enabled ? std::min(tactile, sensors.timing.camera_period_us) : tactile);
+}
+
 /// Finishes a dump and says what it holds.
 void finishDump(EpisodeDump& dump, bool camera_enabled) {
   const std::string sheet = dump.finish();
@@ -153,7 +159,7 @@ int run(const RunOptions& o) {
     if (!o.method.empty()) {
 #ifdef TWIN_HAVE_CONTROLLER
       std::unique_ptr<EpisodeDump> dump;
-      if (!o.dump_dir.empty()) dump = std::make_unique<EpisodeDump>(o.dump_dir);
+      if (!o.dump_dir.empty()) dump = std::make_unique<EpisodeDump>(o.dump_dir, stampWidths(sensors, o.max_duration_s));
       ClosedLoopOptions options;
       options.method = o.method;
       options.max_duration_s = o.max_duration_s;
@@ -167,7 +173,7 @@ int run(const RunOptions& o) {
       s = runScriptedEpisode(scenario, trace, &std::cerr);
     } else {
 #ifdef TWIN_HAVE_SENSORS
-      EpisodeDump dump(o.dump_dir);
+      EpisodeDump dump(o.dump_dir, stampWidths(sensors, scenario.durationSeconds()));
       SensorRig rig(sensors, scenario.seed, dump);
       if (sensors.camera_enabled) std::cerr << "twin run: sensors on, camera rendered by " << rig.rendererName() << std::endl;
       else std::cerr << "twin run: sensors on, camera off (sensors.camera_enabled: false)" << std::endl;

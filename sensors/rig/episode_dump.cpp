@@ -1,6 +1,8 @@
 #include "sensors/rig/episode_dump.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -16,10 +18,16 @@ namespace {
 
 constexpr int kSheetFrames = 6;
 
-std::string stamp(int index, TimeUs capture_us) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%04d_t%08.4fs", index, toSeconds(capture_us));
+std::string stamp(int index, TimeUs capture_us, const DumpStampWidths& w) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%0*d_t%0*.4fs", w.index_digits, index, w.second_digits + 5, toSeconds(capture_us));
   return buf;
+}
+
+int digits(double n) {
+  int d = 1;
+  for (double limit = 10; n >= limit && d < 19; limit *= 10) ++d;
+  return d;
 }
 
 // The CSVs are written under a name of their own and take their place in finish(): a run that
@@ -36,7 +44,15 @@ std::ofstream openCsv(const std::string& path, const char* header) {
 
 }  // namespace
 
-EpisodeDump::EpisodeDump(const std::string& dir) : dir_(dir) {
+DumpStampWidths dumpStampWidthsFor(double max_episode_s, TimeUs shortest_period_us) {
+  DumpStampWidths w;
+  const double frames = std::floor(max_episode_s * 1e6 / static_cast<double>(std::max<TimeUs>(1, shortest_period_us)));
+  w.index_digits = std::max(w.index_digits, digits(frames));
+  w.second_digits = std::max(w.second_digits, digits(std::floor(max_episode_s)));
+  return w;
+}
+
+EpisodeDump::EpisodeDump(const std::string& dir, const DumpStampWidths& widths) : dir_(dir), widths_(widths) {
   for (const char* sub : {"camera", "tactile"}) std::filesystem::create_directories(std::filesystem::path(dir) / sub);
   ft_csv_ = openCsv(dir + "/ft.csv", "capture_s,delivered_s,fx_N,fy_N,fz_N,tx_Nm,ty_Nm,tz_Nm,saturated\n");
   tactile_csv_ = openCsv(dir + "/tactile.csv",
@@ -60,7 +76,7 @@ void EpisodeDump::onWrench(const WrenchMsg& m, TimeUs delivered_us) {
 void EpisodeDump::onTactile(const TactileMsg& m, TimeUs delivered_us) {
   const int f = m.finger == 0 ? 0 : 1;
   const std::string file =
-      "tactile/" + std::string(f == 0 ? "left_" : "right_") + stamp(tactile_frames_[f]++, m.capture_us) + ".png";
+      "tactile/" + std::string(f == 0 ? "left_" : "right_") + stamp(tactile_frames_[f]++, m.capture_us, widths_) + ".png";
   png_.writeRgb8(dir_ + "/" + file, m.width_px, m.height_px, m.rgb);
   // Without contact there is no centroid: its cells stay empty, since (0, 0) is the field's centre.
   char centroid[64] = ",";
@@ -84,7 +100,7 @@ void EpisodeDump::onTactile(const TactileMsg& m, TimeUs delivered_us) {
 
 void EpisodeDump::onCameraFrame(const CameraFrameMsg& m, TimeUs delivered_us) {
   const int index = camera_frames_++;
-  const std::string s = stamp(index, m.capture_us);
+  const std::string s = stamp(index, m.capture_us, widths_);
   const int w = m.intrinsics.width_px, h = m.intrinsics.height_px;
   const std::string rgb_file = "camera/rgb_" + s + ".png", depth_file = "camera/depth_" + s + ".png";
   png_.writeRgb8(dir_ + "/" + rgb_file, w, h, m.rgb);

@@ -17,11 +17,21 @@
 
 namespace twin {
 
+/// How wide the images' names stamp the frame index and the capture time, so that names sort in
+/// time order: rgb_0113_t003.7620s.png is 4 index digits and 3 whole-second digits, the least.
+struct DumpStampWidths {
+  int index_digits = 4;
+  int second_digits = 3;
+};
+/// The widths an episode of at most max_episode_s needs when its fastest image stream captures
+/// every shortest_period_us: 4 and 3 up to 9,999 frames and 999 s, one more digit for each tenfold.
+DumpStampWidths dumpStampWidthsFor(double max_episode_s, TimeUs shortest_period_us);
+
 class EpisodeDump : public MessageSink {
  public:
   /// Makes `dir` with its camera/ and tactile/ folders and the CSVs' headers. The contact sheet's
   /// frames are spaced over the episode as it turns out, whatever its length (evenly_spaced_frames.h).
-  explicit EpisodeDump(const std::string& dir);
+  explicit EpisodeDump(const std::string& dir, const DumpStampWidths& widths = {});
   void onWrench(const WrenchMsg& msg, TimeUs delivered_us) override;
   void onTactile(const TactileMsg& msg, TimeUs delivered_us) override;
   void onCameraFrame(const CameraFrameMsg& msg, TimeUs delivered_us) override;
@@ -43,6 +53,7 @@ class EpisodeDump : public MessageSink {
     std::vector<std::uint16_t> depth_mm;  ///< same size as rgb
   };
   std::string dir_;
+  DumpStampWidths widths_;
   sensors::BackgroundPngWriter png_;
   std::ofstream ft_csv_, tactile_csv_, camera_csv_;
   int camera_frames_ = 0;

@@ -171,9 +171,44 @@ TEST(EpisodeDump, ContactSheetHasSixCameraFramesWhateverTheEpisodesLength) {
     }
     const twin_png_test::Decoded sheet = twin_png_test::readPng((dir / "contact_sheet.png").string());
     EXPECT_EQ(sheet.height, 736u);
+    ASSERT_EQ(sheet.width, 1300u);  // four 320 px tiles (8 x 6 and 4 x 3 images, 240 px high), five gaps
+    // Each tile is one frame's uniform value (frame i is i): the first and the last frame, four in
+    // between in time order, then the depth preview and the pads' presses (128).
+    const auto tile = [&](int i) { return sheet.rows[4 + (i / 4) * 244 + 120][3 * (4 + (i % 4) * 324 + 160)]; };
+    EXPECT_EQ(tile(0), 0);
+    EXPECT_EQ(tile(5), frames - 1);
+    for (int k = 1; k < 6; ++k) EXPECT_GT(tile(k), tile(k - 1)) << "tile " << k;
+    EXPECT_EQ(tile(7), 128);
+    EXPECT_EQ(tile(8), 128);
     EXPECT_TRUE(fs::exists(dir / "depth_preview.png"));
     fs::remove_all(dir);
   }
+}
+
+// Names sort in time order however long the episode: the stamp widens past 9,999 frames and 999 s
+// (15,000 frames of a 2 kHz camera sorted frame 10000 straight after 0999).
+TEST(EpisodeDump, NamesSortInTimeOrderHoweverLongTheEpisode) {
+  const auto widths = [](double s, TimeUs period) {
+    const DumpStampWidths w = dumpStampWidthsFor(s, period);
+    return std::to_string(w.index_digits) + "," + std::to_string(w.second_digits);
+  };
+  EXPECT_EQ(widths(25, 33000), "4,3");   // the default: rgb_0113_t003.7620s.png
+  EXPECT_EQ(widths(999.9, 100000), "4,3");  // 9,999 frames
+  EXPECT_EQ(widths(1000, 100000), "5,4");   // 10,000 frames, t1000.0000s
+  EXPECT_EQ(widths(25, 500), "5,3");        // 50,000 frames
+  EXPECT_EQ(widths(3600, 33000), "6,4");
+  const fs::path dir = fs::path(::testing::TempDir()) / "twin_episode_dump_widths";
+  fs::remove_all(dir);
+  {
+    EpisodeDump dump(dir.string(), dumpStampWidthsFor(3600, 500));
+    dump.onTactile(padFrame(0, 17000, true), 29000);
+    dump.finish();
+  }
+  EXPECT_TRUE(fs::exists(dir / "tactile" / "left_0000000_t0000.0170s.png"));
+  const std::vector<std::string> rows = lines(dir / "tactile.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_NE(rows[1].find("tactile/left_0000000_t0000.0170s.png"), std::string::npos) << rows[1];
+  fs::remove_all(dir);
 }
 
 // A disk that fills up under the dump's CSV streams (here ft.csv, written as ft.csv.partial until

@@ -384,6 +384,12 @@ TEST(SensorRig, ScenarioSensorSectionIsValidatedWithFieldNames) {
   EXPECT_EQ(bad("sensors:\n  ft: {preset: robotiq_ft300}\n  tactile: {}\n"), "");
   EXPECT_NE(bad("sensors:\n  timing: {ft: {latency_ms: 1000.5}}\n").find("sensors.timing.ft.latency_ms"), std::string::npos);
   EXPECT_EQ(SensorRigSettings{}.timing.ft_period_us, 500);  // the default (Mini45-class) sensor: 2 kHz
+  // The field must fit the pad's face (a 4096 px field at the default pitch spans 260 mm).
+  EXPECT_NE(bad("sensors:\n  tactile: {grid: {width_px: 4096}}\n").find("field 'sensors.tactile.grid.width_px': the field, 4096 x 240 px"),
+            std::string::npos);
+  EXPECT_NE(bad("sensors:\n  tactile: {grid: {mm_per_px: 0.12}}\n").find("must fit the pad's 20.75 x 25.25 mm face"),
+            std::string::npos);
+  EXPECT_EQ(bad("sensors:\n  tactile: {grid: {width_px: 326, height_px: 398}}\n"), "");  // 20.67 x 25.23 mm
   EXPECT_NE(bad("sensors:\n  object_appearance: {specular: 1.5}\n").find("sensors.object_appearance.specular"), std::string::npos);
   EXPECT_NE(bad("sensors:\n  object_appearance: {albedo: [1, 2, 0]}\n").find("[0, 1] (linear RGB)"), std::string::npos);
   EXPECT_NE(bad("sensors:\n  object_appearance: {gloss: 1}\n").find("unknown key"), std::string::npos);
