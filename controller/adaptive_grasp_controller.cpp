@@ -36,7 +36,7 @@ AdaptiveGraspController::AdaptiveGraspController(const MethodFlags& flags, const
       s_(Eigen::VectorXd::Zero(kSemanticEmbeddingDim)),
       phi_(Eigen::VectorXd::Zero(kPhiDim)),
       z_(Eigen::VectorXd::Zero(kSharedDim)),
-      z_pending_(Eigen::VectorXd::Zero(kSharedDim)) {
+      fused_delay_(kSharedDim, config.fusion_latency_us, config.fusion_period_us) {
   if (!kin_.hasFrame(config.sensor_frame)) {
     throw InputError(robot.source_path, "sensor_frame", "the F/T frame '" + config.sensor_frame + "' is not on the arm chain");
   }
@@ -81,7 +81,8 @@ void AdaptiveGraspController::reset(const GraspTask& task) {
   object_ = PerceivedObject{};
   grasp_ = GraspCandidate{};
   num_candidates_ = 0;
-  have_visual_ = pending_ = have_z_ = false;
+  have_visual_ = have_z_ = false;
+  fused_delay_.clear();
   z_.setZero();
   tokens_.setZero();
   roi_ = ImageRoi{};

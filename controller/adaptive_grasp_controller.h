@@ -12,6 +12,7 @@
 #include "controller/contact_projection.h"
 #include "controller/controller_config.h"
 #include "controller/engineered_encoders.h"
+#include "controller/fused_code_delay.h"
 #include "controller/grasp_methods.h"
 #include "controller/grasp_state_machine.h"
 #include "controller/semantic_fusion.h"
@@ -71,6 +72,8 @@ class AdaptiveGraspController final : public ControlPolicy {
   void ingest(const SensorInbox& inbox);
   void handleFrame(const CameraFrameMsg& frame);
   void runFusion(TimeUs now_us);
+  /// One fusion step (eq. (2)-(4)'s inputs to the fused code), queued for its latency.
+  void fuseNow(TimeUs now_us);
   void computeForceTargets();
   GraspObservations observe(TimeUs now_us, const SensorInbox& inbox, double dt_s);
   Vector6d externalWrench_W() const;
@@ -115,9 +118,10 @@ class AdaptiveGraspController final : public ControlPolicy {
   int num_candidates_ = 0;
   // Fusion.
   Eigen::MatrixXd tokens_;
-  Eigen::VectorXd tactile_code_, mask_, f_vis_, s_, phi_, z_, z_pending_;
-  bool have_visual_ = false, pending_ = false, have_z_ = false;
-  TimeUs pending_ready_us_ = 0, next_fusion_us_ = 0;
+  Eigen::VectorXd tactile_code_, mask_, f_vis_, s_, phi_, z_;
+  FusedCodeDelay fused_delay_;  // the fused codes in flight, each due fusion_latency after its step
+  bool have_visual_ = false, have_z_ = false;
+  TimeUs next_fusion_us_ = 0;
   ImageRoi roi_;
   CameraIntrinsics roi_intrinsics_;
   Eigen::Isometry3d roi_X_WC_ = Eigen::Isometry3d::Identity();

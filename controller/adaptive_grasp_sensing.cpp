@@ -63,12 +63,12 @@ void AdaptiveGraspController::ingest(const SensorInbox& inbox) {
 }
 
 void AdaptiveGraspController::runFusion(TimeUs now_us) {
-  if (pending_ && now_us >= pending_ready_us_) {
-    z_ = z_pending_;
-    have_z_ = true;
-    pending_ = false;
-  }
-  if (!flags_.fusion || now_us < next_fusion_us_) return;
+  // A code fused now with no latency is the one used now; every code is used once it is due.
+  if (flags_.fusion && now_us >= next_fusion_us_) fuseNow(now_us);
+  if (fused_delay_.release(now_us, z_)) have_z_ = true;
+}
+
+void AdaptiveGraspController::fuseNow(TimeUs now_us) {
   next_fusion_us_ = now_us + config_.fusion_period_us;
   TactileInputs inputs;
   for (int f = 0; f < 2; ++f) inputs.pad[f] = (flags_.use_gelsight && has_pad_[f]) ? &pad_msg_[f] : nullptr;
@@ -87,9 +87,7 @@ void AdaptiveGraspController::runFusion(TimeUs now_us) {
   } else {
     f_vis_.setZero();
   }
-  fusion_.fuse(f_vis_, tactile_code_, s_, phi_, z_pending_);
-  pending_ = true;
-  pending_ready_us_ = now_us + config_.fusion_latency_us;
+  fusion_.fuse(f_vis_, tactile_code_, s_, phi_, fused_delay_.queue(now_us));
 }
 
 void AdaptiveGraspController::computeForceTargets() {

@@ -57,7 +57,9 @@ TEST(ClosedLoopTiming, ArmIsHeldBeforeTheFirstCommandArrives) {
   }
 }
 
-// A slower controller and a longer fusion latency change the trial; the same settings twice do not.
+// A slower controller changes the trial; the same settings twice do not. (The fusion latency is
+// checked at the controller, tests/controller/test_fusion_latency.cpp: on this ball the fused
+// code's weight beta is 0, so its delay cannot move this trace.)
 TEST(ClosedLoopTiming, ScenarioControllerTimingReachesTheController) {
   const double T = 0.5;
   const std::string base = closedLoopTrace(defaultWithSensors("  timing: {}\n"), T);
