@@ -1,5 +1,6 @@
 #include "sensors/rig/scene_render.h"
 
+#include "sensors/rig/crease_split.h"
 #include "sim/grasp_scene.h"
 #include "sim/mesh_loader.h"
 
@@ -49,9 +50,11 @@ SceneRender::SceneRender(const GraspScene& scene, const std::vector<sensors::Lig
   obj.dynamic = true;
   obj.albedo = object.albedo;
   obj.specular = object.specular;
-  for (const auto& f : scene.object().restMesh().surface)
-    for (int k = 0; k < 3; ++k) obj.indices.push_back(static_cast<std::uint32_t>(f[k]));
-  obj.positions_M.resize(static_cast<std::size_t>(scene.object().nodeCount()));
+  const TetMesh& rest = scene.object().restMesh();
+  CreaseSplit split = splitAtCreases(rest.nodes, rest.surface);
+  obj.indices = std::move(split.indices);
+  node_of_vertex_ = std::move(split.node_of_vertex);
+  obj.positions_M.resize(node_of_vertex_.empty() ? static_cast<std::size_t>(scene.object().nodeCount()) : node_of_vertex_.size());
   obj.cull_back_faces = true;
   object_mesh_ = scene_.meshes.size();
   scene_.meshes.push_back(std::move(obj));
@@ -61,9 +64,15 @@ SceneRender::SceneRender(const GraspScene& scene, const std::vector<sensors::Lig
 const sensors::RenderScene& SceneRender::update(const GraspScene& scene) {
   for (const auto& v : visuals_) scene_.meshes[v.mesh].X_WM = scene.robot().linkPose(v.link) * v.X_LG;
   auto& obj = scene_.meshes[object_mesh_];
-  for (int i = 0; i < scene.object().nodeCount(); ++i)
-    obj.positions_M[static_cast<std::size_t>(i)] = scene.object().nodePosition(i).cast<float>();
-  // Smooth shading of the deforming surface: per-vertex normals recomputed every frame.
+  if (node_of_vertex_.empty()) {
+    for (int i = 0; i < scene.object().nodeCount(); ++i)
+      obj.positions_M[static_cast<std::size_t>(i)] = scene.object().nodePosition(i).cast<float>();
+  } else {
+    for (std::size_t i = 0; i < node_of_vertex_.size(); ++i)
+      obj.positions_M[i] = scene.object().nodePosition(node_of_vertex_[i]).cast<float>();
+  }
+  // Smooth shading of the deforming surface, sharp at the rest shape's creases (crease_split.h):
+  // per-vertex normals recomputed every frame.
   sensors::computeVertexNormals(obj.positions_M, obj.indices, obj.normals_M);
   return scene_;
 }

@@ -32,6 +32,7 @@ class SceneRender {
   sensors::RenderScene scene_;
   std::vector<LinkVisual> visuals_;
   std::size_t object_mesh_ = 0;
+  std::vector<int> node_of_vertex_;  // the object's render vertex -> node; empty: one per node
 };
 
 }  // namespace twin
