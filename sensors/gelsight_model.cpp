@@ -313,18 +313,24 @@ void GelSightModel::indent(const TactileContactInput& contact) {
   truth_.solver_converged = true;
   if (contact.normal_load_N >= 0) {
     pressUnderLoad(contact, contact.normal_load_N);
-    // A press that reaches the field's edge inside a wider load window may carry part of the load
-    // outside the field: pressed again under the field's share (a contact within the field keeps
-    // its first press, bit for bit).
-    const PixelBox& b = truth_.contact_box;
+    // Inside a wider load window, a press that reaches the surface outside the field (a contact
+    // running past its edge, or a second one on the pad's margin) carries part of the load there:
+    // the field is pressed again under its share. A contact within the field keeps its first
+    // press, bit for bit.
     const Eigen::Vector2d& window = contact.load_window_half_mm;
     const bool wider = window.x() > 0.5 * g.widthMm() || window.y() > 0.5 * g.heightMm();
-    const bool at_edge = !b.empty() && (b.u0 == 0 || b.v0 == 0 || b.u1 == g.width_px - 1 || b.v1 == g.height_px - 1);
-    if (wider && at_edge && contact.normal_load_N > 0) {
-      const double share =
-          fieldLoadShare(g, contact, window, t_gel, defaultNormalForceK(params_.gel), load_share_scratch_);
-      if (share < 1) pressUnderLoad(contact, share * contact.normal_load_N);
+    if (!wider || contact.normal_load_N <= 0) return;
+    if (truth_.contact_box.empty()) {  // pressed under the whole load, the field is not touched:
+      truth_.field_load_N = 0;         // the load is all outside it
+      return;
     }
+    // Pressed to the field's border, or at a surface vertex beyond it (the pressed region may end
+    // between the refined surface's vertices, ~0.6 mm apart, just past the border).
+    const PixelBox& b = truth_.contact_box;
+    const bool at_border = b.u0 == 0 || b.v0 == 0 || b.u1 == g.width_px - 1 || b.v1 == g.height_px - 1;
+    if (!at_border && !pressReachesBeyondField(g, contact, window, truth_.approach_mm)) return;
+    const double share = fieldLoadShare(g, contact, window, t_gel, defaultNormalForceK(params_.gel), load_share_scratch_);
+    if (share < 1) pressUnderLoad(contact, share * contact.normal_load_N);
     return;
   }
   rasterizeIndentation(g, contact, t_gel, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box, 0.0, &slopes_,

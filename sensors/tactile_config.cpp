@@ -29,8 +29,13 @@ Eigen::Vector3d vec3(const ConfigNode& n, const char* key, const Eigen::Vector3d
 void checkMarkerLayout(const ConfigNode& node, const GelSightParams& p) {
   const TactileOptics& o = p.optics;
   if (o.marker_rows == 0 || o.marker_cols == 0) return;
-  const double pitch_x = p.grid.widthMm() / o.marker_cols, pitch_y = p.grid.heightMm() / o.marker_rows;
-  const double reach = p.pipeline.marker_search_radius_mm + o.marker_radius_mm;
+  // A single column (row) has no neighbour across: its pitch does not count.
+  constexpr double kNoNeighbour = 1e30;
+  const double pitch_x = o.marker_cols > 1 ? p.grid.widthMm() / o.marker_cols : kNoNeighbour;
+  const double pitch_y = o.marker_rows > 1 ? p.grid.heightMm() / o.marker_rows : kNoNeighbour;
+  // The tracker's box reaches up to a pixel past the search radius (rounded outward), a dot's
+  // anti-aliased rim half a pixel past its radius.
+  const double reach = p.pipeline.marker_search_radius_mm + o.marker_radius_mm + 1.5 * p.grid.mm_per_px;
   const double pitch = std::min(pitch_x, pitch_y);
   std::ostringstream m;
   m << std::setprecision(4);
@@ -41,7 +46,7 @@ void checkMarkerLayout(const ConfigNode& node, const GelSightParams& p) {
     problem = "radius";
   } else if (pitch < reach) {
     m << "the marker grid's pitch, " << pitch << " mm (" << (pitch_x < pitch_y ? "field width / marker_cols" : "field height / marker_rows")
-      << "), must be at least pipeline.marker_search_radius_mm + optics.marker_radius_mm = " << reach
+      << "), must be at least pipeline.marker_search_radius_mm + optics.marker_radius_mm + 1.5 px = " << reach
       << " mm, or the tracker's window around a marker takes in its neighbour's dot: fewer markers, a smaller dot or search radius";
     problem = "pitch";
   }
@@ -116,7 +121,8 @@ GelSightParams loadGelSightParams(const ConfigNode& node) {
     o.marker_rows = static_cast<int>(n->integer("marker_rows", o.marker_rows, 0, 100));
     o.marker_cols = static_cast<int>(n->integer("marker_cols", o.marker_cols, 0, 100));
     o.marker_radius_mm = n->numberIn("marker_radius_mm", o.marker_radius_mm, 0.01, 2.0);
-    o.marker_darkness = n->numberIn("marker_darkness", o.marker_darkness, 0.0, 1.0);
+    // Below 1: a dot's black centre would read, in the pipeline's reference frame, as dead pixels.
+    o.marker_darkness = n->numberIn("marker_darkness", o.marker_darkness, 0.0, 0.95);
     o.noise_sigma_dn = n->numberIn("noise_sigma_dn", o.noise_sigma_dn, 0.0, 50.0);
     const double s = std::sin(o.light_elevation_deg * M_PI / 180.0);
     if (o.ambient >= o.diffuse * s) {

@@ -28,7 +28,10 @@ CreaseSplit splitAtCreases(const std::vector<Eigen::Vector3d>& nodes, const std:
   // Each node's incident faces, in face order.
   std::vector<std::vector<int>> incident(nodes.size());
   for (std::size_t f = 0; f < faces.size(); ++f)
-    for (int k = 0; k < 3; ++k) incident[static_cast<std::size_t>(faces[f][k])].push_back(static_cast<int>(f));
+    for (int k = 0; k < 3; ++k) {
+      std::vector<int>& around = incident[static_cast<std::size_t>(faces[f][k])];
+      if (around.empty() || around.back() != static_cast<int>(f)) around.push_back(static_cast<int>(f));  // a repeated node once
+    }
 
   CreaseSplit out;
   out.indices.assign(3 * faces.size(), 0);
@@ -46,7 +49,11 @@ CreaseSplit splitAtCreases(const std::vector<Eigen::Vector3d>& nodes, const std:
         int common = 0;
         for (int i : faces[static_cast<std::size_t>(around[a])])
           for (int j : faces[static_cast<std::size_t>(around[b])]) common += i == j;
-        if (common >= 2 && normal[static_cast<std::size_t>(around[a])].dot(normal[static_cast<std::size_t>(around[b])]) > cos_crease)
+        // A degenerate face (no normal) has no direction of its own to keep: it joins its neighbours.
+        const Eigen::Vector3d& na = normal[static_cast<std::size_t>(around[a])];
+        const Eigen::Vector3d& nb = normal[static_cast<std::size_t>(around[b])];
+        const bool degenerate = na.squaredNorm() == 0 || nb.squaredNorm() == 0;
+        if (common >= 2 && (degenerate || na.dot(nb) > cos_crease))
           parent[static_cast<std::size_t>(root(parent, static_cast<int>(a)))] = root(parent, static_cast<int>(b));
       }
     vertex_of_root.assign(around.size(), -1);

@@ -62,6 +62,16 @@ TEST(CreaseSplit, ABoxIsShadedFlatUpToItsEdges) {
   EXPECT_NEAR(normalsOf(nodes, smooth)[0].dot(Eigen::Vector3f(0, 0, -1)), 1 / std::sqrt(3.f), 1e-5f);
 }
 
+TEST(CreaseSplit, ADegenerateFaceSplitsNothing) {
+  // A flat quad and a face with a repeated node (zero area): no crease, one vertex per node.
+  const std::vector<Eigen::Vector3d> nodes = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  const CreaseSplit s = splitAtCreases(nodes, {{0, 1, 2}, {0, 2, 3}, {1, 1, 2}});
+  EXPECT_TRUE(s.node_of_vertex.empty());
+  ASSERT_EQ(s.indices.size(), 9u);
+  EXPECT_EQ(s.indices[6], 1u);
+  EXPECT_EQ(s.indices[7], 1u);
+}
+
 TEST(CreaseSplit, TheGraspScenesBoxIsSplitAndItsBallIsNot) {
   Scenario scenario = loadScenario(std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml");
   {

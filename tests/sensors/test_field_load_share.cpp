@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <utility>
 
 #include "sensors/field_load_share.h"
 #include "sensors/gelsight_model.h"
@@ -47,33 +49,63 @@ TEST(FieldLoadShare, AFieldSmallerThanTheContactShowsTheSameImprintAsOneThatHold
   const double F = 5.0;
   const TactileContactInput in = sphereOverThePad(F, kPadFaceHalf);
   GelSightModel whole_pad(fieldOf(320, 320), Rng(7));  // 20.3 x 20.3 mm: the whole contact
-  GelSightModel small_pad(fieldOf(160, 120), Rng(7));  // 10.1 x 7.6 mm, inside the contact
   const GelSightTruth& whole = pressed(whole_pad, in);
-  const GelSightTruth& small = pressed(small_pad, in);
   EXPECT_DOUBLE_EQ(whole.field_load_N, F);  // the contact ends inside the field
   EXPECT_NEAR(whole.approach_mm, std::sqrt(F / (M_PI * 30 * kK)), 0.02);
-  // The small field's load: what the whole field's gel carries over the small field's pixels.
-  const int du = (320 - 160) / 2, dv = (320 - 120) / 2;
-  const double A = fieldOf(160, 120).grid.mm_per_px * fieldOf(160, 120).grid.mm_per_px;
-  double inside = 0, worst = 0, peak = 0;
-  for (int v = 0; v < 120; ++v)
-    for (int u = 0; u < 160; ++u) {
-      const double d_whole = whole.depth_mm[(v + dv) * 320 + u + du], d_small = small.depth_mm[v * 160 + u];
-      inside += d_whole;
-      worst = std::max(worst, std::abs(d_small - d_whole));
-      peak = std::max(peak, d_whole);
-    }
-  std::printf("whole field: approach %.4f mm; small field: load %.4f of %.4f N inside, approach %.4f mm, "
-              "largest depth difference %.4f of %.4f mm\n",
-              whole.approach_mm, small.field_load_N, kK * inside * A, small.approach_mm, worst, peak);
-  EXPECT_NEAR(small.field_load_N, kK * inside * A, 0.01 * kK * inside * A);
-  EXPECT_LT(small.field_load_N, 0.7 * F);  // measured 0.62 F: the pressure peaks at the centre
-  EXPECT_NEAR(small.approach_mm, whole.approach_mm, 0.01 * whole.approach_mm);
-  EXPECT_LT(worst, 0.01 * peak);
-
+  // Fields inside the contact: 10.1 x 7.6 mm, its sides on the coarse cells' edges, and 9.8 x 7.5
+  // mm, whose sides cut through coarse cells (weighted by their overlap).
+  for (const auto& [w, h] : {std::pair{160, 120}, std::pair{154, 118}}) {
+    SCOPED_TRACE(std::to_string(w) + " x " + std::to_string(h));
+    GelSightModel small_pad(fieldOf(w, h), Rng(7));
+    const GelSightTruth& small = pressed(small_pad, in);
+    // The small field's load: what the whole field's gel carries over the small field's pixels.
+    const int du = (320 - w) / 2, dv = (320 - h) / 2;
+    const double A = fieldOf(w, h).grid.mm_per_px * fieldOf(w, h).grid.mm_per_px;
+    double inside = 0, worst = 0, peak = 0;
+    for (int v = 0; v < h; ++v)
+      for (int u = 0; u < w; ++u) {
+        const double d_whole = whole.depth_mm[(v + dv) * 320 + u + du], d_small = small.depth_mm[v * w + u];
+        inside += d_whole;
+        worst = std::max(worst, std::abs(d_small - d_whole));
+        peak = std::max(peak, d_whole);
+      }
+    std::printf("%d x %d field: load %.4f of %.4f N inside, approach %.4f mm (whole field %.4f), largest depth "
+                "difference %.4f of %.4f mm\n",
+                w, h, small.field_load_N, kK * inside * A, small.approach_mm, whole.approach_mm, worst, peak);
+    EXPECT_NEAR(small.field_load_N, kK * inside * A, 0.01 * kK * inside * A);
+    EXPECT_LT(small.field_load_N, 0.7 * F);  // measured 0.62 F at 160 x 120: the pressure peaks at the centre
+    EXPECT_NEAR(small.approach_mm, whole.approach_mm, 0.01 * whole.approach_mm);
+    EXPECT_LT(worst, 0.01 * peak);
+  }
   // Given no wider window, the small field carries the whole load and sinks far deeper.
   GelSightModel no_window(fieldOf(160, 120), Rng(7));
   EXPECT_GT(pressed(no_window, sphereOverThePad(F, Eigen::Vector2d::Zero())).approach_mm, 1.3 * whole.approach_mm);
+}
+
+TEST(FieldLoadShare, ASecondContactOnThePadsMarginTakesItsShareOfTheLoad) {
+  // A ball (R 10 mm) at the field's centre and a bump (R 3 mm) at y = 11.5 mm, outside the default
+  // field's 7.6 mm half-height but on the pad: 2 N between them. The field's imprint never reaches
+  // its edge; its load is still only what falls inside it.
+  TactileContactInput in = makeHeightFieldMesh(
+      [](double x, double y) { return std::min((x * x + y * y) / 20.0, (x * x + (y - 11.5) * (y - 11.5)) / 6.0); }, -13, 13,
+      -13, 13, 261, 261);
+  in.normal_load_N = 2.0;
+  in.load_window_half_mm = kPadFaceHalf;
+  GelSightModel pad(GelSightParams{}, Rng(7));
+  const double field_load = pressed(pad, in).field_load_N;
+  FieldLoadShareScratch scratch;
+  const double share = fieldLoadShare(GelSightParams{}.grid, in, kPadFaceHalf, 4.0, kK, scratch);
+  std::printf("two contacts: the field carries %.4f of 2 N (share %.4f)\n", field_load, share);
+  EXPECT_DOUBLE_EQ(field_load, share * 2.0);
+  EXPECT_LT(field_load, 0.9 * 2.0);
+  // The bump alone, at y = 12 mm: under the whole load (approach 2.1 mm) it does not reach the
+  // field, whose edge is 3.2 mm off its surface: the field carries nothing.
+  TactileContactInput bump = makeHeightFieldMesh([](double x, double y) { return (x * x + (y - 12) * (y - 12)) / 6.0; },
+                                                 -13, 13, -13, 13, 261, 261);
+  bump.normal_load_N = 2.0;
+  bump.load_window_half_mm = kPadFaceHalf;
+  EXPECT_EQ(pressed(pad, bump).field_load_N, 0.0);
+  EXPECT_TRUE(pad.truth().contact_box.empty());
 }
 
 TEST(FieldLoadShare, AContactInsideTheFieldKeepsTheWholeLoadBitForBit) {
@@ -93,12 +125,14 @@ TEST(FieldLoadShare, TheShareIsThePressureInsideTheFieldOnTheCoarseGel) {
   const TactileGrid field = fieldOf(160, 120).grid;
   FieldLoadShareScratch scratch;
   const double share = fieldLoadShare(field, in, kPadFaceHalf, 4.0, kK, scratch);
-  const double expected = field.widthMm() * field.heightMm() / (16.0 * 16.0);
+  // The mesh's samples are 0.1 mm apart: the flat face ends at 7.9 mm, where the next sample is
+  // 20 mm off, so the face that presses is 15.8 mm square.
+  const double expected = field.widthMm() * field.heightMm() / (15.8 * 15.8);
   std::printf("flat punch: share %.4f, areas' ratio %.4f\n", share, expected);
-  // Measured 0.3122 for 0.3015: the punch's sharp edge falls within a 0.25 mm coarse cell (the
-  // punch is 64 cells, 16.2 mm, wide there); a contact whose pressure fades at its edge, as a
-  // curved one's does, is shared far closer (the sphere above: within 0.02 %).
-  EXPECT_NEAR(share, expected, 0.05 * expected);
+  // Measured 0.3122 for 0.3091: the face's edge falls within a 0.25 mm coarse cell (62 cells, 15.7
+  // mm); a contact whose pressure fades at its edge, as a curved one's does, is shared far closer
+  // (the spheres above: within 0.1 %).
+  EXPECT_NEAR(share, expected, 0.02 * expected);
   // Nothing within the gel's reach: the field keeps the load (there is no pressure to share).
   for (Eigen::Vector3f& p : in.vertices_G_mm) p.z() += 10.f;
   EXPECT_EQ(fieldLoadShare(field, in, kPadFaceHalf, 4.0, kK, scratch), 1.0);

@@ -67,6 +67,7 @@ TEST(PadContactInput, InAGraspTheGelGetsTheObjectsCurvedSurfaceWithItsSmoothNorm
   for (const Eigen::Vector3d& p : probe.touching_G_mm) farthest = std::max(farthest, p.head<2>().norm());
   std::printf("%zu touching nodes, the farthest %.1f mm from the pad's centre, load %.3f N\n", probe.touching_G_mm.size(),
               farthest, in.normal_load_N);
+  EXPECT_GT(farthest, 5.0);  // measured 8.1 mm: the load is not one node's at the centre
   ASSERT_EQ(in.normals_G.size(), in.vertices_G_mm.size());
   ASSERT_EQ(in.shear_G_mm.size(), in.vertices_G_mm.size());
   // The normals are unit and follow the patches: within 20 degrees of every sub-triangle's own

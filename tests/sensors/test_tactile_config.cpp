@@ -74,7 +74,7 @@ TEST(TactileConfig, MarkersCrowdedIntoTheTrackersWindowAreAnError) {
   std::string m = errorOf("optics: {marker_rows: 7, marker_cols: 18}\n");
   EXPECT_NE(m.find("field 'optics.marker_cols'"), std::string::npos) << m;
   EXPECT_NE(m.find("pitch, 1.127 mm (field width / marker_cols), must be at least"), std::string::npos) << m;
-  EXPECT_NE(m.find("= 1.2 mm"), std::string::npos) << m;
+  EXPECT_NE(m.find("+ 1.5 px = 1.295 mm"), std::string::npos) << m;  // 0.9 + 0.3 + 1.5 x 0.0634
   m = errorOf("optics: {marker_rows: 14}\n");  // 15.2 mm / 14 = 1.09 mm
   EXPECT_NE(m.find("field 'optics.marker_rows'"), std::string::npos) << m;
   m = errorOf("pipeline: {marker_search_radius_mm: 2.5}\n");  // the default 2.17 mm pitch
@@ -86,7 +86,12 @@ TEST(TactileConfig, MarkersCrowdedIntoTheTrackersWindowAreAnError) {
   m = errorOf("grid: {mm_per_px: 0.02}\n");
   EXPECT_NE(m.find("field 'grid.mm_per_px'"), std::string::npos) << m;
   EXPECT_EQ(errorOf("grid: {width_px: 16, height_px: 16}\noptics: {marker_rows: 0, marker_cols: 0}\n"), "");
-  EXPECT_EQ(errorOf("optics: {marker_rows: 12, marker_cols: 16}\n"), "");  // 1.27 mm pitch
+  EXPECT_NE(errorOf("optics: {marker_rows: 12, marker_cols: 16}\n").find("must be at least"), std::string::npos);  // 1.27 mm
+  EXPECT_EQ(errorOf("optics: {marker_rows: 10, marker_cols: 14}\n"), "");  // 1.45 mm pitch
+  // One marker has no neighbour, however small the field.
+  EXPECT_EQ(errorOf("grid: {width_px: 16, height_px: 16}\noptics: {marker_rows: 1, marker_cols: 1}\n"), "");
+  m = errorOf("optics: {marker_darkness: 1}\n");  // a black centre would read as dead pixels
+  EXPECT_NE(m.find("field 'optics.marker_darkness'"), std::string::npos) << m;
 }
 
 // The gel's spreading is a Gaussian on the pixel grid whose kernel stops at 31 px (3 sigma): a
