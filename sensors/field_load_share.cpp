@@ -46,11 +46,11 @@ double fieldLoadShare(const TactileGrid& field, const TactileContactInput& input
 }
 
 bool pressReachesBeyondField(const TactileGrid& field, const TactileContactInput& input,
-                             const Eigen::Vector2d& window_half_mm, double approach_mm) {
+                             const Eigen::Vector2d& window_half_mm, double touching_gap_mm) {
   const double fw = 0.5 * field.widthMm(), fh = 0.5 * field.heightMm();
   for (const Eigen::Vector3f& p : input.vertices_G_mm) {
     const double x = std::abs(p.x()), y = std::abs(p.y());
-    if (p.z() < approach_mm && x <= window_half_mm.x() && y <= window_half_mm.y() && (x > fw || y > fh)) return true;
+    if (p.z() < touching_gap_mm && x <= window_half_mm.x() && y <= window_half_mm.y() && (x > fw || y > fh)) return true;
   }
   return false;
 }

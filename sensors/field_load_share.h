@@ -32,11 +32,11 @@ constexpr int kLoadShareCoarsening = 4;
 double fieldLoadShare(const TactileGrid& field, const TactileContactInput& input, const Eigen::Vector2d& window_half_mm,
                       double gel_thickness_mm, double k_N_per_mm3, FieldLoadShareScratch& scratch);
 
-/// Whether the press of approach_mm (the fine press's delta under the whole load) reaches the
-/// input's surface anywhere in the window but outside the field: a vertex there with a gap below
-/// the approach. Then part of the load falls outside the field and fieldLoadShare is needed; a
+/// Whether the press under the whole load reaches the input's surface anywhere in the window but
+/// outside the field: a vertex there with a gap below touching_gap_mm (the thin layer's approach
+/// delta; for an elastic gel about half of it). Then part of the load falls outside the field and fieldLoadShare is needed; a
 /// contact wholly inside the field keeps the whole load.
 bool pressReachesBeyondField(const TactileGrid& field, const TactileContactInput& input,
-                             const Eigen::Vector2d& window_half_mm, double approach_mm);
+                             const Eigen::Vector2d& window_half_mm, double touching_gap_mm);
 
 }  // namespace twin

@@ -328,7 +328,11 @@ void GelSightModel::indent(const TactileContactInput& contact) {
     // between the refined surface's vertices, ~0.6 mm apart, just past the border).
     const PixelBox& b = truth_.contact_box;
     const bool at_border = b.u0 == 0 || b.v0 == 0 || b.u1 == g.width_px - 1 || b.v1 == g.height_px - 1;
-    if (!at_border && !pressReachesBeyondField(g, contact, window, truth_.approach_mm)) return;
+    // The thin layer touches wherever the gap is below the approach; an elastic gel, which bulges
+    // around the contact, only where it is below about half of it (Hertz: a^2 = R delta, where the
+    // gap r^2 / 2R is delta / 2).
+    const double touching_gap = elastic_ ? 0.5 * truth_.approach_mm : truth_.approach_mm;
+    if (!at_border && !pressReachesBeyondField(g, contact, window, touching_gap)) return;
     const double share = fieldLoadShare(g, contact, window, t_gel, defaultNormalForceK(params_.gel), load_share_scratch_);
     if (share < 1) pressUnderLoad(contact, share * contact.normal_load_N);
     return;

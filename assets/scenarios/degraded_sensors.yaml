@@ -50,6 +50,6 @@ sensors:
       glare: 1.0
     depth:
       dark_return_hi: 0.12          # more speckled holes on dark surfaces
-  lights:                           # one low lamp from the side instead of the key and fill lights
+  lights:                           # one low lamp from the side and a dim warm bulb instead of the key and fill lights
     - {kind: directional, direction: [1.0, -0.3, -0.25], intensity: 1.2}
     - {kind: point, position_m: [-0.2, 0.3, 0.4], intensity: 0.04, colour: [1.0, 0.85, 0.6]}

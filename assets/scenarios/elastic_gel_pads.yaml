@@ -4,9 +4,10 @@
 # differs from default_grasp.yaml. The layer's imprint is a contact solve per frame: about 121 ms
 # for both pads in this grasp against about 4 for the thin layer; `contact_cell_px: 4` makes it
 # about 22 ms, with the pads' signals close to these (docs/sensors.md). Its pipeline needs its own
-# force calibration: k below is the one fitted to known loads on a 10 mm sphere by
-# tests/sensors/test_gelsight_elastic.cpp (CalibratedPipelineReadsTheLayersLoad), where the thin
-# layer's E / t (0.05 N/mm^3) would read about half the load.
+# force calibration: k below is the one an elastic pad fits itself to known loads on a 10 mm
+# sphere when none is given (0.0939, printed by tests/sensors/test_gelsight_elastic.cpp,
+# SelfCalibratedPipelineReadsAnotherSpheresLoad), where the thin layer's E / t (0.05 N/mm^3)
+# would read about half the load.
 # Run: twin run assets/scenarios/elastic_gel_pads.yaml --dump DIR
 name: elastic_gel_pads
 seed: 1
