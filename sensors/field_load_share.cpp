@@ -14,7 +14,8 @@ double overlap(double lo, double hi, double half) { return std::max(0.0, std::mi
 }  // namespace
 
 double fieldLoadShare(const TactileGrid& field, const TactileContactInput& input, const Eigen::Vector2d& window_half_mm,
-                      double gel_thickness_mm, double k_N_per_mm3, FieldLoadShareScratch& scratch) {
+                      double gel_thickness_mm, double k_N_per_mm3, FieldLoadShareScratch& scratch,
+                      double reach_hint_mm) {
   TactileGrid coarse;
   coarse.mm_per_px = kLoadShareCoarsening * field.mm_per_px;
   const double half_w = std::max(window_half_mm.x(), 0.5 * field.widthMm());
@@ -22,13 +23,19 @@ double fieldLoadShare(const TactileGrid& field, const TactileContactInput& input
   // Even cell counts keep a cell edge on G's axes, where the field is centred.
   coarse.width_px = 2 * static_cast<int>(std::ceil(half_w / coarse.mm_per_px));
   coarse.height_px = 2 * static_cast<int>(std::ceil(half_h / coarse.mm_per_px));
-  scratch.depth_mm.assign(static_cast<std::size_t>(coarse.pixels()), 0.f);
   PixelBox box;
-  const double reach = gel_thickness_mm;
-  rasterizeDepth(coarse, input, 2 * gel_thickness_mm, scratch.depth_mm, box, reach, false, scratch.raster);
-  if (box.empty()) return 1.0;
-  carryLoadOnWinklerGel(scratch.depth_mm, coarse.width_px, box, reach, gel_thickness_mm, input.normal_load_N, k_N_per_mm3,
-                        coarse.mm_per_px * coarse.mm_per_px);
+  // A margin over the hint for the coarse cells' own rounding; the whole gel if the press gets there.
+  double reach = reach_hint_mm > 0 ? std::min(gel_thickness_mm, 1.05 * reach_hint_mm + 0.01) : gel_thickness_mm;
+  for (;; reach = gel_thickness_mm) {
+    scratch.depth_mm.assign(static_cast<std::size_t>(coarse.pixels()), 0.f);
+    box = PixelBox{};
+    rasterizeDepth(coarse, input, 2 * gel_thickness_mm, scratch.depth_mm, box, reach, false, scratch.raster);
+    if (box.empty() && reach >= gel_thickness_mm) return 1.0;
+    if (box.empty()) continue;
+    const double approach = carryLoadOnWinklerGel(scratch.depth_mm, coarse.width_px, box, reach, gel_thickness_mm,
+                                                  input.normal_load_N, k_N_per_mm3, coarse.mm_per_px * coarse.mm_per_px);
+    if (approach < reach || reach >= gel_thickness_mm) break;
+  }
   const double c = coarse.mm_per_px, fw = 0.5 * field.widthMm(), fh = 0.5 * field.heightMm();
   double inside = 0, total = 0;
   for (int v = box.v0; v <= box.v1; ++v) {

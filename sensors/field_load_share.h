@@ -29,8 +29,12 @@ constexpr int kLoadShareCoarsening = 4;
 /// stiffness k (N/mm^3) and thickness t over the window |x| <= window_half_mm.x(), |y| <=
 /// window_half_mm.y() (G, mm; grown to hold the field) carries it. Coarse cells are weighted by
 /// their overlap with the field. 1 when nothing within the gel's thickness touches the window.
+/// reach_hint_mm (> 0): an approach the coarse press cannot exceed, e.g. the field's own press under
+/// the whole load (the window holds the field, so it sinks no deeper): only the surface within it is
+/// rasterised (in the grasp 0.5 of the gel's 4 mm), and the gel's thickness if it does.
 double fieldLoadShare(const TactileGrid& field, const TactileContactInput& input, const Eigen::Vector2d& window_half_mm,
-                      double gel_thickness_mm, double k_N_per_mm3, FieldLoadShareScratch& scratch);
+                      double gel_thickness_mm, double k_N_per_mm3, FieldLoadShareScratch& scratch,
+                      double reach_hint_mm = 0);
 
 /// Whether the press under the whole load reaches the input's surface anywhere in the window but
 /// outside the field: a vertex there with a gap below touching_gap_mm (the thin layer's approach

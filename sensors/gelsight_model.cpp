@@ -279,30 +279,79 @@ void GelSightModel::pressUnderLoad(const TactileContactInput& contact, double lo
   const TactileGrid& g = params_.grid;
   const double t_gel = params_.gel.thickness_mm;
   constexpr double kFirstReachMm = 1.0;
-  // The thin layer's shear and slopes are interpolated after the solve, for the pixels it pressed
-  // only (in the grasp about half of those within reach). An elastic gel's solved contact may
-  // differ from the rasterised one, so its attributes come first.
+  // The thin layer's shear and slopes are interpolated after the solve (indent), for the pixels it
+  // pressed only (in the grasp about half of those within reach). An elastic gel's solved contact
+  // may differ from the rasterised one, so its attributes come first.
   for (double reach = std::min(kFirstReachMm, t_gel);; reach = t_gel) {
     rasterizeDepth(g, contact, 2 * t_gel, truth_.depth_mm, truth_.contact_box, reach, true, raster_scratch_);
     if (elastic_) {
       interpolateWinnersAttributes(g, truth_.depth_mm, truth_.contact_box, raster_scratch_, shear_x_, shear_y_, &slopes_);
     }
     if (truth_.contact_box.empty() && reach < t_gel) continue;
-    if (elastic_) {
-      const ElasticPress r = elastic_->pressWithLoad(truth_.depth_mm, truth_.contact_box, reach, load_N);
-      truth_.approach_mm = r.approach_mm;
-      truth_.solver_iterations = r.iterations;
-      truth_.solver_converged = r.converged;
-    } else {
-      truth_.approach_mm = carryLoadOnWinklerGel(truth_.depth_mm, g.width_px, truth_.contact_box, reach, t_gel, load_N,
-                                                 defaultNormalForceK(params_.gel), g.mm_per_px * g.mm_per_px);
+    // The rasterised gaps, kept so that the press can be solved again under the field's share of
+    // the load without rasterising the shape again (indent).
+    lifted_box_ = truth_.contact_box;
+    lifted_mm_.clear();
+    for (int v = lifted_box_.v0; v <= lifted_box_.v1; ++v) {
+      const auto row = truth_.depth_mm.begin() + v * g.width_px;
+      lifted_mm_.insert(lifted_mm_.end(), row + lifted_box_.u0, row + lifted_box_.u1 + 1);
     }
-    truth_.reach_mm = reach;
+    solvePress(reach, load_N);
     if (truth_.approach_mm < reach || reach >= t_gel) break;
   }
-  if (!elastic_)
-    interpolateWinnersAttributes(g, truth_.depth_mm, truth_.contact_box, raster_scratch_, shear_x_, shear_y_, &slopes_);
+}
+
+void GelSightModel::solvePress(double reach_mm, double load_N) {
+  const TactileGrid& g = params_.grid;
+  if (elastic_) {
+    const ElasticPress r = elastic_->pressWithLoad(truth_.depth_mm, truth_.contact_box, reach_mm, load_N);
+    truth_.approach_mm = r.approach_mm;
+    truth_.solver_iterations = r.iterations;
+    truth_.solver_converged = r.converged;
+  } else {
+    truth_.approach_mm = carryLoadOnWinklerGel(truth_.depth_mm, g.width_px, truth_.contact_box, reach_mm,
+                                               params_.gel.thickness_mm, load_N, defaultNormalForceK(params_.gel),
+                                               g.mm_per_px * g.mm_per_px);
+  }
+  truth_.reach_mm = reach_mm;
   truth_.field_load_N = load_N;
+}
+
+void GelSightModel::pressFieldUnderItsShare(const TactileContactInput& contact) {
+  // Inside a wider load window, a press that reaches the surface outside the field (a contact
+  // running past its edge, or a second one on the pad's margin) carries part of the load there:
+  // the field is pressed again under its share. A contact within the field keeps its first press,
+  // bit for bit.
+  const TactileGrid& g = params_.grid;
+  const Eigen::Vector2d& window = contact.load_window_half_mm;
+  const bool wider = window.x() > 0.5 * g.widthMm() || window.y() > 0.5 * g.heightMm();
+  if (!wider || contact.normal_load_N <= 0) return;
+  if (truth_.contact_box.empty()) {  // pressed under the whole load, the field is not touched:
+    truth_.field_load_N = 0;         // the load is all outside it
+    return;
+  }
+  // Pressed to the field's border, or at a surface vertex beyond it (the pressed region may end
+  // between the refined surface's vertices, ~0.6 mm apart, just past the border).
+  const PixelBox& b = truth_.contact_box;
+  const bool at_border = b.u0 == 0 || b.v0 == 0 || b.u1 == g.width_px - 1 || b.v1 == g.height_px - 1;
+  // The thin layer touches wherever the gap is below the approach; an elastic gel, which bulges
+  // around the contact, only where it is below about half of it (Hertz: a^2 = R delta, where the
+  // gap r^2 / 2R is delta / 2).
+  const double touching_gap = elastic_ ? 0.5 * truth_.approach_mm : truth_.approach_mm;
+  if (!at_border && !pressReachesBeyondField(g, contact, window, touching_gap)) return;
+  const double share = fieldLoadShare(g, contact, window, params_.gel.thickness_mm, defaultNormalForceK(params_.gel),
+                                      load_share_scratch_, truth_.approach_mm);
+  if (share >= 1) return;
+  // The same rasterised gaps, solved again under the share (a smaller load sinks less: still
+  // within the reach they were rasterised to).
+  truth_.contact_box = lifted_box_;
+  const float* src = lifted_mm_.data();
+  for (int v = lifted_box_.v0; v <= lifted_box_.v1; ++v) {
+    const int n = lifted_box_.u1 - lifted_box_.u0 + 1;
+    std::copy(src, src + n, truth_.depth_mm.begin() + v * g.width_px + lifted_box_.u0);
+    src += n;
+  }
+  solvePress(truth_.reach_mm, share * contact.normal_load_N);
 }
 
 void GelSightModel::indent(const TactileContactInput& contact) {
@@ -313,28 +362,9 @@ void GelSightModel::indent(const TactileContactInput& contact) {
   truth_.solver_converged = true;
   if (contact.normal_load_N >= 0) {
     pressUnderLoad(contact, contact.normal_load_N);
-    // Inside a wider load window, a press that reaches the surface outside the field (a contact
-    // running past its edge, or a second one on the pad's margin) carries part of the load there:
-    // the field is pressed again under its share. A contact within the field keeps its first
-    // press, bit for bit.
-    const Eigen::Vector2d& window = contact.load_window_half_mm;
-    const bool wider = window.x() > 0.5 * g.widthMm() || window.y() > 0.5 * g.heightMm();
-    if (!wider || contact.normal_load_N <= 0) return;
-    if (truth_.contact_box.empty()) {  // pressed under the whole load, the field is not touched:
-      truth_.field_load_N = 0;         // the load is all outside it
-      return;
-    }
-    // Pressed to the field's border, or at a surface vertex beyond it (the pressed region may end
-    // between the refined surface's vertices, ~0.6 mm apart, just past the border).
-    const PixelBox& b = truth_.contact_box;
-    const bool at_border = b.u0 == 0 || b.v0 == 0 || b.u1 == g.width_px - 1 || b.v1 == g.height_px - 1;
-    // The thin layer touches wherever the gap is below the approach; an elastic gel, which bulges
-    // around the contact, only where it is below about half of it (Hertz: a^2 = R delta, where the
-    // gap r^2 / 2R is delta / 2).
-    const double touching_gap = elastic_ ? 0.5 * truth_.approach_mm : truth_.approach_mm;
-    if (!at_border && !pressReachesBeyondField(g, contact, window, touching_gap)) return;
-    const double share = fieldLoadShare(g, contact, window, t_gel, defaultNormalForceK(params_.gel), load_share_scratch_);
-    if (share < 1) pressUnderLoad(contact, share * contact.normal_load_N);
+    pressFieldUnderItsShare(contact);
+    if (!elastic_)
+      interpolateWinnersAttributes(g, truth_.depth_mm, truth_.contact_box, raster_scratch_, shear_x_, shear_y_, &slopes_);
     return;
   }
   rasterizeIndentation(g, contact, t_gel, truth_.depth_mm, shear_x_, shear_y_, truth_.contact_box, 0.0, &slopes_,

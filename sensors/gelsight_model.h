@@ -158,8 +158,14 @@ class GelSightModel {
   void computeMarkerPositions(const TactileContactInput& contact);
   /// The indentation stage: truth_.depth_mm and contact_box from the input, by the contact model.
   void indent(const TactileContactInput& contact);
-  /// indent's press under a known load: the gel sunk until the field carries load_N.
+  /// indent's press under a known load: the shape rasterised and the gel sunk until the field
+  /// carries load_N (the thin layer's shear and slopes left to indent).
   void pressUnderLoad(const TactileContactInput& contact, double load_N);
+  /// The press of the rasterised gaps in truth_.depth_mm over truth_.contact_box under load_N.
+  void solvePress(double reach_mm, double load_N);
+  /// Solves the press again under the field's share of the load when the contact reaches beyond
+  /// the field inside a wider load window (sensors/field_load_share.h).
+  void pressFieldUnderItsShare(const TactileContactInput& contact);
   /// The gel's slopes from the surface's normals (when the input has them), spread as the depth is.
   void spreadSlopes(const TactileContactInput& contact, double sigma_px);
   Eigen::Vector2d objectShiftAt(int pixel, double x_mm, double y_mm, bool per_vertex) const;
@@ -192,6 +198,8 @@ class GelSightModel {
   PenetrationSlopes slopes_, gel_slopes_;
   RasterScratch raster_scratch_;
   FieldLoadShareScratch load_share_scratch_;
+  std::vector<float> lifted_mm_;  // the last press's rasterised gaps over lifted_box_, row by row
+  PixelBox lifted_box_;
   ContactCells cells_;  // this frame's, kept to reuse the memory
   PixelBox slope_box_;
   bool smooth_slopes_ = false;

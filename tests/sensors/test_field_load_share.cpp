@@ -96,7 +96,7 @@ TEST(FieldLoadShare, ASecondContactOnThePadsMarginTakesItsShareOfTheLoad) {
   FieldLoadShareScratch scratch;
   const double share = fieldLoadShare(GelSightParams{}.grid, in, kPadFaceHalf, 4.0, kK, scratch);
   std::printf("two contacts: the field carries %.4f of 2 N (share %.4f)\n", field_load, share);
-  EXPECT_DOUBLE_EQ(field_load, share * 2.0);
+  EXPECT_NEAR(field_load, share * 2.0, 1e-6);  // the model rasterises only up to its own approach: rounding
   EXPECT_LT(field_load, 0.9 * 2.0);
   // The bump alone, at y = 12 mm: under the whole load (approach 2.1 mm) it does not reach the
   // field, whose edge is 3.2 mm off its surface: the field carries nothing.
