@@ -289,7 +289,7 @@ void GelSightModel::pressUnderLoad(const TactileContactInput& contact, double lo
     }
     if (truth_.contact_box.empty() && reach < t_gel) continue;
     // The rasterised gaps, kept so that the press can be solved again under the field's share of
-    // the load without rasterising the shape again (indent).
+    // the load without rasterising the shape again (pressFieldUnderItsShare).
     lifted_box_ = truth_.contact_box;
     lifted_mm_.clear();
     for (int v = lifted_box_.v0; v <= lifted_box_.v1; ++v) {
