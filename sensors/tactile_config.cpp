@@ -24,8 +24,7 @@ Eigen::Vector3d vec3(const ConfigNode& n, const char* key, const Eigen::Vector3d
 
 // The tracker finds each marker as the dark-weighted centroid within marker_search_radius_mm of its
 // rest position: a neighbour's dot inside that window pulls the centroid toward itself (and turns
-// the shear's sign), so the grid's pitch must keep every neighbour's dot out of it. Blamed on the
-// first key given among those that set the pitch, the window and the dot.
+// the shear's sign), so the grid's pitch must keep every neighbour's dot out of it.
 void checkMarkerLayout(const ConfigNode& node, const GelSightParams& p) {
   const TactileOptics& o = p.optics;
   if (o.marker_rows == 0 || o.marker_cols == 0) return;
@@ -37,28 +36,26 @@ void checkMarkerLayout(const ConfigNode& node, const GelSightParams& p) {
   // anti-aliased rim half a pixel past its radius.
   const double reach = p.pipeline.marker_search_radius_mm + o.marker_radius_mm + 1.5 * p.grid.mm_per_px;
   const double pitch = std::min(pitch_x, pitch_y);
+  const bool dot_too_big = o.marker_radius_mm > p.pipeline.marker_search_radius_mm;
+  if (!dot_too_big && pitch >= reach) return;
   std::ostringstream m;
   m << std::setprecision(4);
-  const char* problem = nullptr;
-  if (o.marker_radius_mm > p.pipeline.marker_search_radius_mm) {
+  if (dot_too_big) {
     m << "the markers' dots (marker_radius_mm " << o.marker_radius_mm << ") must fit the tracker's window "
       << "(pipeline.marker_search_radius_mm " << p.pipeline.marker_search_radius_mm << ")";
-    problem = "radius";
-  } else if (pitch < reach) {
+  } else {
     m << "the marker grid's pitch, " << pitch << " mm (" << (pitch_x < pitch_y ? "field width / marker_cols" : "field height / marker_rows")
       << "), must be at least pipeline.marker_search_radius_mm + optics.marker_radius_mm + 1.5 px = " << reach
       << " mm, or the tracker's window around a marker takes in its neighbour's dot: fewer markers, a smaller dot or search radius";
-    problem = "pitch";
   }
-  if (!problem) return;
+  // Blame the first key given: the count that sets the short pitch, the dot, the window, the field.
   const auto optics = node.optionalMap("optics");
   const auto pipeline = node.optionalMap("pipeline");
   const char* count = pitch_x < pitch_y ? "marker_cols" : "marker_rows";
-  if (optics && problem[0] == 'p' && optics->has(count)) optics->fail(count, m.str());
+  if (!dot_too_big && optics && optics->has(count)) optics->fail(count, m.str());
   if (optics && optics->has("marker_radius_mm")) optics->fail("marker_radius_mm", m.str());
   if (pipeline && pipeline->has("marker_search_radius_mm")) pipeline->fail("marker_search_radius_mm", m.str());
-  if (optics && optics->has(count)) optics->fail(count, m.str());
-  // A field made small enough to crowd the default markers.
+  // Else a field made small enough to crowd the default markers.
   const ConfigNode grid = node.map("grid");
   const char* side = pitch_x < pitch_y ? "width_px" : "height_px";
   grid.fail(grid.has(side) ? side : "mm_per_px", m.str());

@@ -81,9 +81,6 @@ SensorRigSettings loadSensorRigSettings(const ConfigNode& n, TimeUs step_us) {
   if (auto t = n.optionalMap("timing")) {
     s.timing = loadSensorTiming(*t, step_us, timing_defaults);
   } else if (const std::string misfit = defaultTimingMisfit(timing_defaults, step_us); !misfit.empty()) {
-    if (ft300 && timing_defaults.ft_period_us % step_us != 0)
-      ft_node->fail("preset", "the FT 300's 100 Hz is not a whole number of physics steps of " + std::to_string(step_us) +
-                                  " us: set sensors.timing.ft.period_us");
     n.fail("timing", misfit);
   } else {
     s.timing = timing_defaults;
