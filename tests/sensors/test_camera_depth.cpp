@@ -48,7 +48,10 @@ TEST(CameraDepth, PlaneAtHalfMetreMatchesTheNoiseModel) {
   EXPECT_NEAR(rms_mm, 0.99, 0.01);  // 0.5^2 * 0.08 / (404.6 px * 0.05 m), the 640 x 480 mode
   std::printf("plane at 0.5 m: mean %.3f mm, sd %.3f mm, model RMS %.3f mm, %.0f valid\n", mean, sd, rms_mm, n);
   EXPECT_NEAR(mean, 500.0, 1.0);
-  EXPECT_NEAR(sd, rms_mm, 0.3 * rms_mm);
+  // The image holds whole millimetres, whose rounding adds 1/12 mm^2 to the model's variance; 3 %
+  // is ten times the sd's sampling error over 288,000 pixels and a quarter of what s = 0.07 would move.
+  const double quantised_mm = std::sqrt(rms_mm * rms_mm + 1.0 / 12);
+  EXPECT_NEAR(sd, quantised_mm, 0.03 * quantised_mm);
 }
 
 // The D435i's depth RMS grows as Z^2 (RMS = Z^2 s / (f B)): the same plane at 0.4 m and at 1.0 m,
@@ -75,9 +78,9 @@ TEST(CameraDepth, NoiseGrowsAsTheSquareOfTheDistance) {
   // (0.633 -> 0.696 mm at 0.4 m, 3.955 -> 3.966 mm at 1.0 m), so the ratio of the sds is 5.70
   // rather than 6.25.
   const double near_q = std::sqrt(near_rms * near_rms + 1.0 / 12), far_q = std::sqrt(far_rms * far_rms + 1.0 / 12);
-  EXPECT_NEAR(near_sd, near_q, 0.1 * near_q);
-  EXPECT_NEAR(far_sd, far_q, 0.1 * far_q);
-  EXPECT_NEAR(far_sd / near_sd, far_q / near_q, 0.1 * far_q / near_q);
+  EXPECT_NEAR(near_sd, near_q, 0.03 * near_q);
+  EXPECT_NEAR(far_sd, far_q, 0.03 * far_q);
+  EXPECT_NEAR(far_sd / near_sd, far_q / near_q, 0.05 * far_q / near_q);
 }
 
 // The right imager, 50 mm to the right, does not see the leftmost f*B/Z columns of the image: 40.5 px

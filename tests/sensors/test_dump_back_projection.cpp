@@ -91,8 +91,9 @@ TEST(DumpBackProjection, DepthThroughCameraCsvLandsOnTheTableTop) {
   std::sort(z_W.begin(), z_W.end());
   const double median = z_W[z_W.size() / 2];
   // The depth's noise at 0.3-0.6 m is about 1 mm RMS (docs/sensors.md, "Depth model"), and the
-  // PNG holds whole millimetres.
-  EXPECT_NEAR(median, 0.0, 0.003) << "median height of the back-projected table patch, m";
+  // PNG holds whole millimetres, but the median of ~9,000 pixels is far steadier (measured 0.02 mm):
+  // half a millimetre catches a pose, intrinsics or unit written differently from what was rendered.
+  EXPECT_NEAR(median, 0.0, 0.0005) << "median height of the back-projected table patch, m";
   EXPECT_GT(z_W[z_W.size() / 20], -0.01);
   EXPECT_LT(z_W[z_W.size() * 19 / 20], 0.01);
   fs::remove_all(dir);

@@ -398,31 +398,43 @@ TEST(SensorRig, ScenarioSensorSectionIsValidatedWithFieldNames) {
 // A glossy object (sensors.object_appearance) reaches the camera's scene, and under the default
 // key light shows glare and loses depth as the depth model documents for specular surfaces
 // (specular >= specular_threshold, near the mirror direction): the same frame of the default
-// scene rendered with the matte default ball and with a glossy one.
+// scene rendered with the matte default ball and with a glossy one. The glossy ball is bright
+// (IR return 0.9 x (1 - 0.6) x cos i) so that the weak-return rule keeps its depth: what it loses
+// is the mirror spot (the pixel nearest the camera faces it) and the grazing rim, not the ball.
 TEST(SensorRig, AGlossyObjectShowsHighlightsAndLosesDepthWhereTheMatteOneDoesNot) {
   const SensorRigSettings glossy = loadSensorRigSettings(
-      ConfigNode::loadString("sensors:\n  object_appearance: {albedo: [0.2, 0.5, 0.9], specular: 0.9}\n", "s.yaml")
+      ConfigNode::loadString("sensors:\n  object_appearance: {albedo: [0.9, 0.9, 0.9], specular: 0.6}\n", "s.yaml")
           .map("sensors"),
       500);
   HomeScene home;
   SceneRender matte_render(home.scene, glossy.lights, {});
   SceneRender glossy_render(home.scene, glossy.lights, glossy.object_appearance);
-  EXPECT_FLOAT_EQ(glossy_render.objectMesh().specular, 0.9f);
+  EXPECT_FLOAT_EQ(glossy_render.objectMesh().specular, 0.6f);
   EXPECT_FLOAT_EQ(glossy_render.objectMesh().albedo.z(), 0.9f);
   EXPECT_FLOAT_EQ(matte_render.objectMesh().specular, 0.05f);
   sensors::RgbdCamera camera(glossy.camera);
   Rng r1(3), r2(3);
   const CameraFrameMsg m = camera.capture(matte_render.update(home.scene), 0, r1);
   const CameraFrameMsg g = camera.capture(glossy_render.update(home.scene), 0, r2);
-  int brighter = 0, lost_depth = 0;
+  // The same seed draws the same noise: the pixels whose colour differs are the ball's.
+  int ball = 0, brighter = 0, lost_depth = 0;
+  std::size_t nearest = 0;
   for (std::size_t i = 0; i < m.depth_mm.size(); ++i) {
     const int lm = m.rgb[3 * i] + m.rgb[3 * i + 1] + m.rgb[3 * i + 2], lg = g.rgb[3 * i] + g.rgb[3 * i + 1] + g.rgb[3 * i + 2];
+    if (lm == lg && m.depth_mm[i] == g.depth_mm[i]) continue;
+    ++ball;
     brighter += lg >= 600 && lm < 600;
     lost_depth += m.depth_mm[i] > 0 && g.depth_mm[i] == 0;
+    if (m.depth_mm[i] > 0 && (m.depth_mm[nearest] == 0 || m.depth_mm[i] < m.depth_mm[nearest])) nearest = i;
   }
-  std::printf("glossy ball: %d pixels near white that were not, %d pixels lost depth\n", brighter, lost_depth);
+  std::printf("glossy ball: %d pixels, %d near white that were not, %d lost depth; nearest %u mm -> %u\n", ball,
+              brighter, lost_depth, unsigned{m.depth_mm[nearest]}, unsigned{g.depth_mm[nearest]});
+  ASSERT_GT(ball, 500);
   EXPECT_GT(brighter, 10);
+  EXPECT_GT(m.depth_mm[nearest], 0);
+  EXPECT_EQ(g.depth_mm[nearest], 0);  // the mirror spot
   EXPECT_GT(lost_depth, 10);
+  EXPECT_LT(lost_depth, ball / 2);  // the rest of the ball keeps its depth
 }
 
 // The default periods fit only some physics steps (the F/T's 500 us needs a step that divides it):
