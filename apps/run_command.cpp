@@ -48,18 +48,33 @@ struct RunOptions {
 
 /// Images already in a dump folder stay where this run writes none of the same name, so a folder
 /// reused for a shorter episode mixes two runs: say so (nothing is deleted).
+/// Called once the folder is locked, so that a second run never counts the images of the one writing.
 void warnAboutEarlierDump(const std::string& dump_dir) {
   std::size_t images = 0;
-  std::error_code ec;
-  for (const char* sub : {"camera", "tactile"})
+  for (const char* sub : {"", "camera", "tactile"}) {  // "": the contact sheet and depth preview
+    std::error_code ec;
     for (std::filesystem::directory_iterator it(std::filesystem::path(dump_dir) / sub, ec), end; !ec && it != end;
          it.increment(ec))
       if (it->path().extension() == ".png") ++images;
+  }
   if (images > 0)
     std::cerr << "twin run: warning: " << dump_dir << " already holds " << images << (images == 1 ? " image" : " images")
-              << " of an earlier dump; images of the same name are overwritten and the others stay, and "
-                 "its CSVs are replaced when this run ends (dump into an empty folder for one episode alone)"
+              << " of an earlier dump; images of the same name are overwritten and the others stay (a depth "
+                 "preview too, where this run films nothing), and its CSVs are replaced when this run ends (dump "
+                 "into an empty folder for one episode alone)"
               << std::endl;
+}
+
+/// Which option named the folder a path lies in (both when neither can be told).
+std::string optionOfFolder(const std::filesystem::path& path, const RunOptions& o) {
+  const auto within = [&](const std::string& folder) {
+    if (folder.empty()) return false;
+    const std::filesystem::path rel = path.lexically_normal().lexically_relative(std::filesystem::path(folder).lexically_normal());
+    return !rel.empty() && *rel.begin() != "..";
+  };
+  const bool out = within(o.out_dir), dump = within(o.dump_dir);
+  if (out == dump) return "another --out or --dump";
+  return out ? "another --out" : "another --dump";
 }
 
 #ifdef TWIN_HAVE_SENSORS
@@ -72,9 +87,14 @@ DumpStampWidths stampWidths(const SensorRigSettings& sensors, double max_s) {
 /// Finishes a dump and says what it holds.
 void finishDump(EpisodeDump& dump, bool camera_enabled) {
   const std::string sheet = dump.finish();
-  std::cerr << "twin run: dumped " << dump.cameraFrames() << " camera frames, " << dump.tactileFrames()
-            << " tactile frames, ft.csv, tactile.csv, camera.csv and "
-            << (sheet.empty() ? std::string("no contact sheet (no frame was captured)") : sheet) << std::endl;
+  const auto frames = [](int n, const char* stream) {
+    return std::to_string(n) + " " + stream + (n == 1 ? " frame" : " frames");
+  };
+  std::cerr << "twin run: dumped " << frames(dump.cameraFrames(), "camera") << ", "
+            << frames(dump.tactileFrames(), "tactile") << ", ft.csv, tactile.csv, camera.csv"
+            << (sheet.empty() ? std::string(" and no contact sheet (no image was delivered)")
+                              : (dump.cameraFrames() > 0 ? ", depth_preview.png and " : " and ") + sheet)
+            << std::endl;
   // A period or latency as long as the episode is valid timing, but leaves its stream empty.
   std::string empty;
   if (dump.wrenchSamples() == 0) empty += " F/T";
@@ -91,10 +111,15 @@ int run(const RunOptions& o) {
   std::vector<ConfigOverride> overrides;  // --set, parsed before anything else
   std::filesystem::path trace_tmp;  // set once opened; removed again if the run fails
   std::filesystem::path made_out;   // the --out folder, if this run made it; removed again if the run fails and it is empty
-  auto fail = [&](const std::string& message, int rc) {
+  std::filesystem::path made_dump;  // the same for --dump (an EpisodeDump that received nothing empties it)
+  auto fail = [&](std::string message, int rc) {
     std::error_code ignored;
     if (!trace_tmp.empty()) std::filesystem::remove(trace_tmp, ignored);
-    if (!made_out.empty() && std::filesystem::is_empty(made_out, ignored)) std::filesystem::remove(made_out, ignored);
+    for (const std::filesystem::path& made : {made_out, made_dump})
+      if (!made.empty() && std::filesystem::is_empty(made, ignored)) std::filesystem::remove(made, ignored);
+    // What the sensors delivered before the failure stays, the CSVs under their .partial names.
+    if (!o.dump_dir.empty() && std::filesystem::exists(std::filesystem::path(o.dump_dir) / "ft.csv.partial", ignored))
+      message += "; the sensors' data delivered until then are in " + o.dump_dir + " (its CSVs as *.csv.partial)";
     std::cerr << "twin run: error: " << message << std::endl;
     return rc;
   };
@@ -131,10 +156,16 @@ int run(const RunOptions& o) {
 #ifdef TWIN_HAVE_CONTROLLER
     // So is the controller section, which only a closed-loop run uses.
     if (scenario.controller) (void)closedLoopControllerConfig(sensors.timing, scenario.controller);
+    // Every method finds the object in the camera's images: without them it would time out
+    // perceiving, a failed trial that says nothing about the method.
+    if (!o.method.empty() && !sensors.camera_enabled)
+      throw InputError(o.scenario, "sensors.camera_enabled",
+                       "the closed-loop methods perceive the object with the camera; expected true with --method "
+                       "(the scripted grasp, without --method, runs with the camera off)");
 #endif
 #endif
-    if (!o.dump_dir.empty()) warnAboutEarlierDump(o.dump_dir);
     if (!std::filesystem::exists(o.out_dir)) made_out = o.out_dir;
+    if (!o.dump_dir.empty() && !std::filesystem::exists(o.dump_dir)) made_dump = o.dump_dir;
     std::filesystem::create_directories(o.out_dir);
     // One twin run per folder at a time (core/folder_lock.h), held until its files are in place.
     std::vector<FolderLock> locks;
@@ -148,6 +179,7 @@ int run(const RunOptions& o) {
       if (!lock.whyUnlocked().empty())
         std::cerr << "twin run: warning: " << lock.whyUnlocked() << "; going on without the lock that keeps a second "
                   << "twin run out of the folder" << std::endl;
+    if (!o.dump_dir.empty() && made_dump.empty()) warnAboutEarlierDump(o.dump_dir);
     const std::filesystem::path dir(o.out_dir);
     trace_tmp = dir / "trace.csv.tmp";
     std::ofstream trace(trace_tmp);
@@ -222,8 +254,8 @@ int run(const RunOptions& o) {
     return fail(namingFile(namingOverride(e, overrides, "--set", o.scenario), o.scenario).what(), 2);
   } catch (const std::filesystem::filesystem_error& e) {
     // An output folder that cannot be made or written (--out or --dump under a file, no permission).
-    return fail(e.path1().string() + ": " + e.code().message() +
-                    " (cannot create or write the output folder; choose another --out or --dump)",
+    return fail(e.path1().string() + ": " + e.code().message() + " (cannot create or write the output folder; choose " +
+                    optionOfFolder(e.path1(), o) + ")",
                 2);
 #ifdef TWIN_HAVE_SENSORS
   } catch (const sensors::ImageWriteError& e) {
@@ -273,7 +305,8 @@ void addRunCommand(CLI::App& app) {
       ->allow_extra_args(false);  // one KEY=VALUE per --set, so the scenario after it stays the scenario
   cmd->add_option("--dump", opts->dump_dir,
                   "Emulate the sensors and write their images and streams here: camera RGB/depth PNGs, both "
-                  "GelSight images, ft.csv, tactile.csv, camera.csv (intrinsics and pose per frame) and contact_sheet.png")
+                  "GelSight images, ft.csv, tactile.csv, camera.csv (intrinsics and pose per frame), contact_sheet.png and "
+                  "depth_preview.png")
       ->check(cli::nonEmptyPath());
   cmd->callback([opts]() {
     const int rc = run(*opts);

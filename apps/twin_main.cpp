@@ -48,6 +48,20 @@ int runCommandLine(int argc, char** argv) {
 #ifdef TWIN_HAVE_CALIBRATION
   addCalibrateCommand(app);
 #endif
+  // CLI11 says only "A subcommand is required" for a word it does not know: name it and the commands.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "twin: error: unknown command '" << argv[1] << "'; expected one of " << names
+                << " (twin --help lists them)" << std::endl;
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

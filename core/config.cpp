@@ -144,8 +144,16 @@ long long ConfigNode::integer(const std::string& key, long long fallback, long l
   if (!has(key)) return fallback;
   const YAML::Node n = node_[key];
   long long v = 0;
-  if (!plainScalar(n) || !YAML::convert<long long>::decode(n, v))
-    fail(key, "expected an integer, found " + describe(n));
+  double d = 0;
+  // A whole number written as a number (1e5, 66000.0) is that whole number: YAML calls it a float,
+  // a user does not. Within 2^53, where a double holds every whole number exactly.
+  constexpr double kExactDouble = 9007199254740992.0;
+  if (!plainScalar(n)) fail(key, "expected an integer, found " + describe(n));
+  if (!YAML::convert<long long>::decode(n, v)) {
+    if (!YAML::convert<double>::decode(n, d) || !(std::abs(d) <= kExactDouble) || d != std::floor(d))
+      fail(key, "expected an integer, found " + describe(n));
+    v = static_cast<long long>(d);
+  }
   if (v < lo || v > hi) fail(key, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " + std::to_string(v));
   return v;
 }
@@ -153,9 +161,14 @@ long long ConfigNode::integer(const std::string& key, long long fallback, long l
 bool ConfigNode::boolean(const std::string& key, bool fallback) const {
   if (!has(key)) return fallback;
   const YAML::Node n = node_[key];
-  bool v = false;
-  if (!plainScalar(n) || !YAML::convert<bool>::decode(n, v)) fail(key, "expected true or false, found " + describe(n));
-  return v;
+  // YAML 1.2's core schema: true or false (and their capitalised spellings). yaml-cpp's 1.1 rules
+  // also took yes, no, on, off, y and n, which read as text elsewhere ('no' a country, 'y' an axis).
+  if (plainScalar(n)) {
+    const std::string& t = n.Scalar();
+    if (t == "true" || t == "True" || t == "TRUE") return true;
+    if (t == "false" || t == "False" || t == "FALSE") return false;
+  }
+  fail(key, "expected true or false, found " + describe(n));
 }
 
 std::string ConfigNode::text(const std::string& key) const {

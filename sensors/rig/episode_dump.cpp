@@ -53,7 +53,10 @@ DumpStampWidths dumpStampWidthsFor(double max_episode_s, TimeUs shortest_period_
 }
 
 EpisodeDump::EpisodeDump(const std::string& dir, const DumpStampWidths& widths) : dir_(dir), widths_(widths) {
-  for (const char* sub : {"camera", "tactile"}) std::filesystem::create_directories(std::filesystem::path(dir) / sub);
+  for (const char* sub : {"camera", "tactile"}) {
+    const std::filesystem::path folder = std::filesystem::path(dir) / sub;
+    if (std::filesystem::create_directories(folder)) made_folders_.push_back(folder.string());
+  }
   ft_csv_ = openCsv(dir + "/ft.csv", "capture_s,delivered_s,fx_N,fy_N,fz_N,tx_Nm,ty_Nm,tz_Nm,saturated\n");
   tactile_csv_ = openCsv(dir + "/tactile.csv",
                          "capture_s,delivered_s,finger,in_contact,contact_area_mm2,centroid_x_mm,centroid_y_mm,"
@@ -121,7 +124,18 @@ void EpisodeDump::onCameraFrame(const CameraFrameMsg& m, TimeUs delivered_us) {
   sheet_frames_.offer({m.capture_us, {w, h, m.rgb}, m.depth_mm});
 }
 
+EpisodeDump::~EpisodeDump() {
+  if (finished_ || !receivedNothing()) return;
+  std::error_code ignored;  // best effort: this runs while the run's own error is on its way
+  for (std::ofstream* csv : {&ft_csv_, &tactile_csv_, &camera_csv_}) csv->close();
+  for (const char* name : {"ft.csv", "tactile.csv", "camera.csv"})
+    std::filesystem::remove(dir_ + "/" + name + kPartial, ignored);
+  for (const std::string& folder : made_folders_)
+    if (std::filesystem::is_empty(folder, ignored)) std::filesystem::remove(folder, ignored);
+}
+
 std::string EpisodeDump::finish() {
+  finished_ = true;
   png_.finish();
   // A full disk fails the streams' writes silently: say so rather than leave cut-short CSVs unnoticed.
   for (const auto& [csv, name] :

@@ -32,6 +32,12 @@ class EpisodeDump : public MessageSink {
   /// Makes `dir` with its camera/ and tactile/ folders and the CSVs' headers. The contact sheet's
   /// frames are spaced over the episode as it turns out, whatever its length (evenly_spaced_frames.h).
   explicit EpisodeDump(const std::string& dir, const DumpStampWidths& widths = {});
+  /// A dump not finished (its run failed) that received nothing removes what it made: the
+  /// header-only CSVs and the camera/ and tactile/ folders it created, if still empty. One that
+  /// received measurements keeps them, the CSVs under their .partial names (see finish()).
+  ~EpisodeDump() override;
+  EpisodeDump(const EpisodeDump&) = delete;
+  EpisodeDump& operator=(const EpisodeDump&) = delete;
   void onWrench(const WrenchMsg& msg, TimeUs delivered_us) override;
   void onTactile(const TactileMsg& msg, TimeUs delivered_us) override;
   void onCameraFrame(const CameraFrameMsg& msg, TimeUs delivered_us) override;
@@ -44,6 +50,7 @@ class EpisodeDump : public MessageSink {
   int cameraFrames() const { return camera_frames_; }
   int wrenchSamples() const { return wrench_samples_; }
   int tactileFrames() const { return tactile_frames_[0] + tactile_frames_[1]; }
+  bool receivedNothing() const { return wrench_samples_ == 0 && camera_frames_ == 0 && tactileFrames() == 0; }
 
  private:
   /// A camera frame kept for the contact sheet and the depth preview.
@@ -54,6 +61,8 @@ class EpisodeDump : public MessageSink {
   };
   std::string dir_;
   DumpStampWidths widths_;
+  std::vector<std::string> made_folders_;  // camera/ and tactile/ where this dump created them
+  bool finished_ = false;
   sensors::BackgroundPngWriter png_;
   std::ofstream ft_csv_, tactile_csv_, camera_csv_;
   int camera_frames_ = 0;

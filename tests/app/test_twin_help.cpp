@@ -23,3 +23,13 @@ TEST(TwinCommandLine, HelpOfEveryCommandListsTheExitCodes) {
       EXPECT_NE(out.find(code), std::string::npos) << "'" << command << "--help' lacks exit code" << code << ":\n" << out;
   }
 }
+
+// A mistyped command is named back with the commands there are (CLI11 alone said only that a
+// subcommand is required), exit 2 as for any bad input.
+TEST(TwinCommandLine, AnUnknownCommandIsNamedWithTheCommandsThereAre) {
+  std::string out;
+  EXPECT_EQ(runTwin("rn assets/scenarios/default_grasp.yaml", &out), 2) << out;
+  EXPECT_NE(out.find("unknown command 'rn'; expected one of run, bench, catalog"), std::string::npos) << out;
+  EXPECT_EQ(runTwin("", &out), 2) << out;
+  EXPECT_NE(out.find("A subcommand is required"), std::string::npos) << out;
+}

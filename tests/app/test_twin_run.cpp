@@ -94,7 +94,8 @@ TEST(TwinRun, UnwritableOutputFolderIsAClearError) {
 }
 
 // An environment that cannot run the sensors (here: an EGL platform that does not exist) gets its
-// own exit code, 4, apart from a simulation failure (3), and a message that says what to change.
+// own exit code, 4, apart from a simulation failure (3), and a message that says what to change;
+// the folders the run made for it are gone again (the dump's held header-only CSVs).
 TEST(TwinRun, EnvironmentErrorHasItsOwnExitCode) {
   const fs::path dir = freshDir("twin_env");
   const std::string scenario = defaultScenario();
@@ -104,7 +105,8 @@ TEST(TwinRun, EnvironmentErrorHasItsOwnExitCode) {
   unsetenv("TWIN_EGL_PLATFORM");
   EXPECT_EQ(rc, 4) << out;
   EXPECT_NE(out.find("TWIN_EGL_PLATFORM"), std::string::npos) << out;
-  EXPECT_FALSE(fs::exists(dir / "o" / "trace.csv.tmp"));
+  EXPECT_FALSE(fs::exists(dir / "o")) << out;
+  EXPECT_FALSE(fs::exists(dir / "d")) << out;
   fs::remove_all(dir);
 }
 
@@ -121,6 +123,9 @@ TEST(TwinRun, DumpImageThatCannotBeWrittenIsExitTwoNamingTheFile) {
       << out;
   EXPECT_NE(out.find(blocked.string()), std::string::npos) << out;
   EXPECT_NE(out.find("the dump's earlier files are kept"), std::string::npos) << out;
+  // The F/T samples delivered before the first camera frame (4.5 ms against 51 ms) are kept and said.
+  EXPECT_NE(out.find("its CSVs as *.csv.partial"), std::string::npos) << out;
+  EXPECT_TRUE(fs::exists(dir / "d" / "ft.csv.partial"));
   EXPECT_EQ(slurp(out_dir / "summary.json"), kEarlierSummary);
   fs::remove_all(dir);
 }
@@ -209,10 +214,6 @@ TEST(TwinRun, ClosedLoopTrialStoppedEarlyReportsNoErrorsAsNull) {
   fs::remove_all(dir);
 }
 
-// A dump folder that already holds images gets a warning (the run would mix two episodes there)
-// and keeps them, through a whole run that writes its own frames beside them. (It used to stop the
-// run with an EGL platform that does not exist, before any frame was written: nothing could have
-// been deleted.)
 // Timing that is valid but as long as the episode leaves a stream empty: said, not an error.
 TEST(TwinRun, DumpSaysWhichStreamStayedEmpty) {
   const fs::path dir = freshDir("twin_empty_stream");
@@ -227,6 +228,10 @@ TEST(TwinRun, DumpSaysWhichStreamStayedEmpty) {
   fs::remove_all(dir);
 }
 
+// A dump folder that already holds images gets a warning (the run would mix two episodes there)
+// and keeps them, through a whole run that writes its own frames beside them. (It used to stop the
+// run with an EGL platform that does not exist, before any frame was written: nothing could have
+// been deleted.)
 TEST(TwinRun, DumpIntoAnEarlierDumpWarnsAndDeletesNothing) {
   const fs::path dir = freshDir("twin_old_dump");
   fs::create_directories(dir / "d" / "camera");

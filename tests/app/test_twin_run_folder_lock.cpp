@@ -53,15 +53,21 @@ TEST(TwinRunFolderLock, AFolderAnotherRunIsWritingIsRefusedAndKeepsItsFiles) {
   EXPECT_EQ(slurp(dir / "o" / "summary.json"), kEarlierSummary);
   EXPECT_EQ(fs::directory_iterator(dir / "o")->path().filename(), "summary.json");  // nothing else written
 
-  fs::create_directories(dir / "d");
+  fs::create_directories(dir / "d" / "camera");
+  std::ofstream(dir / "d" / "camera" / "rgb_0000_t000.0330s.png") << "the other run's";
   {
     const HeldFolder other(dir / "d");
     ASSERT_TRUE(other.locked());
     EXPECT_EQ(runTwin(shortClosedLoop(dir / "o", "--dump " + (dir / "d").string()), &out), 2) << out;
     EXPECT_NE(out.find((dir / "d").string() + ": another twin run is writing to this folder"), std::string::npos) << out;
     EXPECT_NE(out.find("choose another --dump"), std::string::npos) << out;
+    // The images there are the writing run's, not an earlier dump's: no warning that says they are.
+    EXPECT_EQ(out.find("already holds"), std::string::npos) << out;
   }
   EXPECT_EQ(slurp(dir / "o" / "summary.json"), kEarlierSummary);
+  EXPECT_EQ(slurp(dir / "d" / "camera" / "rgb_0000_t000.0330s.png"), "the other run's");
+  fs::remove(dir / "d" / "camera" / "rgb_0000_t000.0330s.png");
+  fs::remove(dir / "d" / "camera");
   EXPECT_TRUE(fs::is_empty(dir / "d"));
 
   // Released, the same folders are written; one folder for both is one writer.

@@ -66,6 +66,9 @@ TEST(TwinRunSet, ABadOverrideNamesItselfAndWritesNothing) {
        "'--set sensors.lights=[{direction: [0, 0, 0]}]': field 'sensors.lights[0].direction': must be a non-zero vector"},
       {"sensors.lights[0].direction=[0, 0, -1]", "a list's entries cannot be changed one by one; give the whole list"},
       {"hold_s", "no '='"},
+      // Every method perceives the object with the camera: without it a trial would only time out.
+      {"sensors.camera_enabled=false",
+       "'--set sensors.camera_enabled=false': the closed-loop methods perceive the object with the camera"},
   };
   for (const auto& [arg, expected] : cases) {
     std::string out;

@@ -259,3 +259,31 @@ TEST(EpisodeDump, AnEarlierDumpsCsvsStayUntilTheNewOneFinishes) {
   EXPECT_FALSE(fs::exists(dir / "tactile.csv.partial"));
   fs::remove_all(dir);
 }
+
+// A run that fails before any measurement arrived (no EGL display, a bad setting found late) leaves
+// no dump behind: the header-only CSVs and the folders the dump made go; one that got measurements
+// keeps them as .partial files, and an earlier dump's files in a reused folder stay untouched.
+TEST(EpisodeDump, AnUnfinishedDumpRemovesWhatItMadeOnlyWhenItReceivedNothing) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "twin_episode_dump_unfinished";
+  fs::remove_all(dir);
+  { EpisodeDump dump(dir.string()); }
+  EXPECT_TRUE(fs::is_empty(dir)) << "nothing received: nothing left but the folder the run's caller made";
+  fs::create_directories(dir / "camera");
+  std::ofstream(dir / "camera" / "rgb_0000_t000.0330s.png") << "earlier";
+  std::ofstream(dir / "ft.csv") << "earlier\n";
+  { EpisodeDump dump(dir.string()); }
+  EXPECT_TRUE(fs::exists(dir / "camera" / "rgb_0000_t000.0330s.png"));
+  EXPECT_EQ(lines(dir / "ft.csv"), std::vector<std::string>{"earlier"});
+  EXPECT_FALSE(fs::exists(dir / "tactile")) << "made by the dump, empty: removed";
+  EXPECT_FALSE(fs::exists(dir / "ft.csv.partial"));
+  {
+    EpisodeDump dump(dir.string());
+    WrenchMsg w;
+    w.capture_us = 500;
+    dump.onWrench(w, 4500);
+  }
+  EXPECT_EQ(lines(dir / "ft.csv.partial").size(), 2u) << "the header and the sample delivered";
+  EXPECT_TRUE(fs::exists(dir / "tactile.csv.partial"));
+  EXPECT_EQ(lines(dir / "ft.csv"), std::vector<std::string>{"earlier"});
+  fs::remove_all(dir);
+}

@@ -72,6 +72,36 @@ TEST(Config, QuotedNumbersAndFlagsAreTextNotValues) {
   EXPECT_DOUBLE_EQ(c.number("ok"), 3.0);
 }
 
+// Flags are YAML 1.2's true and false: yaml-cpp's YAML 1.1 spellings (yes, on, y, off) are errors,
+// as the messages say. A whole number may be written as any number that is one (1e5, 66000.0).
+TEST(Config, FlagsAreTrueOrFalseAndWholeNumbersMayBeWrittenAsNumbers) {
+  auto c = ConfigNode::loadString("a: yes\nb: on\nc: y\nd: True\ne: FALSE\nf: 1\n"
+                                  "p: 1e5\nq: 66000.0\nr: 1.5\ns: 1e300\nt: -4.0\n",
+                                  "f.yaml");
+  for (const char* key : {"a", "b", "c", "f"}) {
+    try {
+      c.boolean(key, false);
+      ADD_FAILURE() << key << " was taken as a flag";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("f.yaml: field '" + std::string(key) + "': expected true or false"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_TRUE(c.boolean("d", false));
+  EXPECT_FALSE(c.boolean("e", true));
+  EXPECT_EQ(c.integer("p", 0, 0, 1'000'000), 100'000);
+  EXPECT_EQ(c.integer("q", 0, 0, 1'000'000), 66'000);
+  EXPECT_EQ(c.integer("t", 0, -10, 10), -4);
+  for (const char* key : {"r", "s"}) EXPECT_THROW(c.integer(key, 0, 0, 1'000'000), InputError) << key;
+  try {
+    c.integer("p", 0, 0, 10);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected an integer in [0, 10], found 100000"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Config, MissingFileAndSyntaxErrorNameTheFile) {
   EXPECT_THROW(ConfigNode::loadFile("/nonexistent/x.yaml"), InputError);
   try {
