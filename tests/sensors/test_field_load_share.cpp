@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "sensors/field_load_share.h"
 #include "sensors/gelsight_model.h"
@@ -136,4 +137,44 @@ TEST(FieldLoadShare, TheShareIsThePressureInsideTheFieldOnTheCoarseGel) {
   // Nothing within the gel's reach: the field keeps the load (there is no pressure to share).
   for (Eigen::Vector3f& p : in.vertices_G_mm) p.z() += 10.f;
   EXPECT_EQ(fieldLoadShare(field, in, kPadFaceHalf, 4.0, kK, scratch), 1.0);
+}
+
+// An elastic gel's share is the thin layer's estimate (sensors/field_load_share.h): as a contact
+// slides out over the field's edge, the load inside the field and the pipeline's force estimate
+// must fall smoothly, with no step where the share switches on (the contact's rim reaching the
+// field's border), since a slip or force loop would read a step as an event. Measured: 0.040 N at
+// the switch against 0.019 N the step after (the coarse thin-layer press touches wider than the
+// elastic layer, so ~1 % of its load already lies outside when the share starts), the estimate
+// 0.044 against 0.025 N; a step of 3 % of the load at the switch fails.
+TEST(FieldLoadShare, AnElasticGelsShareFallsSmoothlyAsTheContactLeavesTheField) {
+  const double F = 2.0, R = 30;
+  GelSightParams p;
+  p.gel.contact_model = GelContactModel::kElasticLayer;
+  GelSightModel pad(p, Rng(5));
+  std::vector<double> load, estimate;
+  TimeUs t = 0;
+  for (double cy = 1.0; cy <= 5.0 + 1e-9; cy += 0.25) {  // the field's top edge is at 7.6 mm
+    TactileContactInput in = makeHeightFieldMesh(
+        [&](double x, double y) { return (x * x + (y - cy) * (y - cy)) / (2 * R); }, -13, 13, -13, 13, 131, 131);
+    in.normal_load_N = F;
+    in.load_window_half_mm = kPadFaceHalf;
+    const TactileMsg m = pad.sense(t += 33'000, in);
+    ASSERT_TRUE(pad.truth().solver_converged) << cy;
+    std::printf("centre %.2f mm: field load %.4f N, estimate %.4f N, area %.1f mm^2\n", cy, pad.truth().field_load_N,
+                m.normal_force_estimate_N, m.contact_area_mm2);
+    load.push_back(pad.truth().field_load_N);
+    estimate.push_back(m.normal_force_estimate_N);
+  }
+  const auto first_shared = std::find_if(load.begin(), load.end(), [&](double l) { return l < F; });
+  ASSERT_NE(first_shared, load.begin()) << "the contact must start inside the field";
+  ASSERT_LT(first_shared - load.begin() + 1, static_cast<long>(load.size())) << "and leave it with steps to spare";
+  const std::size_t k = static_cast<std::size_t>(first_shared - load.begin());
+  for (std::size_t i = 1; i < load.size(); ++i) {
+    EXPECT_LE(load[i], load[i - 1] + 1e-9) << i;  // never more inside as more leaves
+    EXPECT_LT(load[i - 1] - load[i], 0.05 * F) << i;
+    EXPECT_LT(std::abs(estimate[i - 1] - estimate[i]), 0.05 * F) << i;
+  }
+  EXPECT_LT((load[k - 1] - load[k]) - (load[k] - load[k + 1]), 0.03 * F);
+  EXPECT_LT((estimate[k - 1] - estimate[k]) - (estimate[k] - estimate[k + 1]), 0.03 * F);
+  EXPECT_LT(load.back(), 0.9 * F);
 }
