@@ -26,10 +26,16 @@ void TactileSlipDetector::update(const TactileMsg& msg) {
     const double force_rate = std::abs(msg.normal_force_estimate_N - p.prev_force) / dt;
     p.shear_rate += a * (shear_rate - p.shear_rate);
     p.force_rate += a * (force_rate - p.force_rate);
-    const double b = 1.0 - std::exp(-dt / settings_.indicator_baseline_tau_s);
+  }
+  const bool enough_markers = msg.slip_markers >= settings_.min_indicator_markers;
+  if (enough_markers && !p.has_baseline) {
+    p.indicator_baseline = msg.slip_indicator;  // the contact's first frame with enough markers: the reference
+    p.has_baseline = true;
+    p.baseline_us = msg.capture_us;
+  } else if (enough_markers && msg.capture_us > p.baseline_us) {
+    const double b = 1.0 - std::exp(-toSeconds(msg.capture_us - p.baseline_us) / settings_.indicator_baseline_tau_s);
     p.indicator_baseline += b * (msg.slip_indicator - p.indicator_baseline);
-  } else {
-    p.indicator_baseline = msg.slip_indicator;  // first frame of a contact: its field is the reference
+    p.baseline_us = msg.capture_us;
   }
   p.has_prev = true;
   p.prev_us = msg.capture_us;
@@ -37,7 +43,7 @@ void TactileSlipDetector::update(const TactileMsg& msg) {
   p.prev_force = msg.normal_force_estimate_N;
   const bool steady = p.force_rate < settings_.steady_force_rate_N_s;
   const double shear_score = steady ? p.shear_rate / settings_.shear_rate_threshold_mm_s : 0.0;
-  const double indicator_rise = std::max(0.0, msg.slip_indicator - p.indicator_baseline);
+  const double indicator_rise = enough_markers ? std::max(0.0, msg.slip_indicator - p.indicator_baseline) : 0.0;
   p.score = std::max(indicator_rise / settings_.indicator_threshold, shear_score);
 }
 

@@ -8,7 +8,11 @@
 // The indicator counts against its own slow baseline, not against zero: a soft object's surface
 // spreads radially over the gel as it is squeezed, and that non-rigid field is flagged by the
 // sensor's rigid-motion residual without any slip (measured on the default 40 kPa foam ball: 0.8 to
-// 0.95 throughout a static squeeze, which read as constant slip). Slip is what changes it.
+// 0.95 throughout a static squeeze, which read as constant slip). Slip is what changes it. The
+// baseline starts with the contact's first frame that holds enough markers: the first touch holds a
+// handful (a fraction of 3 moves in steps of 0.33), and starting from its 0 read the whole of the
+// field's non-rigid spread as a rise (measured on the elastic-gel pads: 0 on a 15 mm2 first frame,
+// 0.67 on the next, the score near 2 through the lift).
 #include <Eigen/Core>
 
 #include "core/messages.h"
@@ -21,6 +25,9 @@ struct SlipDetectorSettings {
   double steady_force_rate_N_s = 4.0;      ///< |dF/dt| below this counts as a steady force
   double filter_tau_s = 0.03;              ///< low-pass of the rates (tactile frames are noisy)
   double indicator_baseline_tau_s = 1.0;   ///< slow average the indicator is compared against
+  /// Frames with fewer in-contact markers (TactileMsg::slip_markers) do not score the indicator nor
+  /// move its baseline: a fraction of fewer than 10 moves in steps above 0.1 (a score of 0.29).
+  int min_indicator_markers = 10;
 };
 
 class TactileSlipDetector {
@@ -42,6 +49,8 @@ class TactileSlipDetector {
     double prev_force = 0;
     double shear_rate = 0, force_rate = 0;  // filtered, mm/s and N/s
     double indicator_baseline = 0;          // slow average of the slip indicator in this contact
+    bool has_baseline = false;              // set by the contact's first frame with enough markers
+    TimeUs baseline_us = 0;                 // the frame that last moved the baseline
     double score = 0;
   };
   SlipDetectorSettings settings_;

@@ -51,6 +51,9 @@ struct TactileMsg {
   bool depth_valid = true;
   Eigen::Vector2d mean_shear_mm = Eigen::Vector2d::Zero();  ///< mean marker displacement in the contact
   double slip_indicator = 0;              ///< 0 = stuck; grows with partial/gross slip of markers
+  /// The in-contact markers slip_indicator is a fraction of (fewer than 3 fit no rigid motion: the
+  /// indicator is then 0 and says nothing); 0 without contact.
+  int slip_markers = 0;
   std::vector<Eigen::Vector4f> markers;   ///< (u_px, v_px, du_px, dv_px) per marker
   /// Per marker, 1 = not found near its rest position (further than the pipeline's search radius,
   /// 0.9 mm by default, or hidden): its (du, dv) is then 0 and says nothing about the gel.

@@ -378,6 +378,7 @@ void TactileFeatureExtractor::extract(TactileMsg& msg, TactileDiagnostics& diag)
   diag.markers_in_contact = static_cast<int>(p_in.size());
   msg.mean_shear_mm = Eigen::Vector2d::Zero();
   msg.slip_indicator = 0;
+  msg.slip_markers = msg.in_contact ? static_cast<int>(p_in.size()) : 0;
   if (msg.in_contact && !p_in.empty()) {
     Eigen::Vector2d pm = Eigen::Vector2d::Zero(), dm = Eigen::Vector2d::Zero();
     for (std::size_t i = 0; i < p_in.size(); ++i) {

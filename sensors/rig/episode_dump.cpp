@@ -61,7 +61,7 @@ EpisodeDump::EpisodeDump(const std::string& dir, const DumpStampWidths& widths) 
   tactile_csv_ = openCsv(dir + "/tactile.csv",
                          "capture_s,delivered_s,finger,in_contact,contact_area_mm2,centroid_x_mm,centroid_y_mm,"
                          "normal_force_estimate_N,max_indentation_mm,shear_x_mm,shear_y_mm,slip_indicator,file,"
-                         "mm_per_px\n");
+                         "mm_per_px,slip_markers\n");
   camera_csv_ = openCsv(dir + "/camera.csv",
                         "frame,capture_s,delivered_s,rgb_file,depth_file,width_px,height_px,fx_px,fy_px,cx_px,cy_px,"
                         "x_m,y_m,z_m,qw,qx,qy,qz\n");
@@ -89,9 +89,9 @@ void EpisodeDump::onTactile(const TactileMsg& m, TimeUs delivered_us) {
   char depth[64] = ",";
   if (m.depth_valid) std::snprintf(depth, sizeof depth, "%.4g,%.4g", m.normal_force_estimate_N, m.max_indentation_mm);
   char line[448];
-  std::snprintf(line, sizeof line, "%.6f,%.6f,%d,%d,%.4g,%s,%s,%.4g,%.4g,%.4g,%s,%.9g\n", toSeconds(m.capture_us),
+  std::snprintf(line, sizeof line, "%.6f,%.6f,%d,%d,%.4g,%s,%s,%.4g,%.4g,%.4g,%s,%.9g,%d\n", toSeconds(m.capture_us),
                 toSeconds(delivered_us), f, m.in_contact ? 1 : 0, m.contact_area_mm2, centroid, depth,
-                m.mean_shear_mm.x(), m.mean_shear_mm.y(), m.slip_indicator, file.c_str(), m.mm_per_px);
+                m.mean_shear_mm.x(), m.mean_shear_mm.y(), m.slip_indicator, file.c_str(), m.mm_per_px, m.slip_markers);
   tactile_csv_ << line;
   // The strongest press by its force; where the pad reads no depth (a dead LED), by its area.
   const double press = m.depth_valid ? m.normal_force_estimate_N : m.contact_area_mm2;

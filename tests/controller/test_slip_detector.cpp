@@ -7,12 +7,13 @@
 namespace twin {
 namespace {
 
-TactileMsg frame(TimeUs t, double indicator, double shear_x_mm, double force_N) {
+TactileMsg frame(TimeUs t, double indicator, double shear_x_mm, double force_N, int markers = 30) {
   TactileMsg m;
   m.finger = 0;
   m.capture_us = t;
   m.in_contact = true;
   m.slip_indicator = indicator;
+  m.slip_markers = markers;
   m.mean_shear_mm = Eigen::Vector2d(shear_x_mm, 0);
   m.normal_force_estimate_N = force_N;
   return m;
@@ -57,6 +58,26 @@ TEST(TactileSlipDetector, ANewContactStartsANewBaseline) {
   t += kFrame_us;
   for (int i = 0; i < 60; ++i, t += kFrame_us) d.update(frame(t, 0.8, 0, 2.0));
   EXPECT_LT(d.score(), 0.1);
+}
+
+// The first touch holds a handful of markers, whose fraction reads 0 (or 1/3, 2/3): the baseline
+// starts with the first frame that holds enough of them, so the soft object's steady non-rigid
+// spread seen after it is no slip (it read as a rise from the first touch's 0: score 1.9 here).
+TEST(TactileSlipDetector, TheBaselineStartsWithEnoughMarkersAndFewMarkersScoreNothing) {
+  TactileSlipDetector d;
+  TimeUs t = 0;
+  d.update(frame(t, 0.0, 0, 0.3, 2));
+  t += kFrame_us;
+  d.update(frame(t, 0.67, 0, 0.3, 3));  // a third, then two thirds, of three markers: not slip
+  EXPECT_EQ(d.score(), 0.0);
+  for (int i = 0; i < 10; ++i) d.update(frame(t += kFrame_us, 0.67, 0, 1.0));
+  EXPECT_LT(d.score(), 0.1);
+  // With enough markers from the start the same rise is scored, as in the tests above.
+  TactileSlipDetector e;
+  t = 0;
+  e.update(frame(t, 0.0, 0, 0.3, 12));
+  for (int i = 0; i < 10; ++i) e.update(frame(t += kFrame_us, 0.67, 0, 1.0));
+  EXPECT_GT(e.score(), 1.0);
 }
 
 }  // namespace

@@ -33,6 +33,7 @@ TactileMsg padFrame(int finger, TimeUs capture_us, bool in_contact) {
     m.contact_centroid_mm = {1.5, -2.25};
     m.normal_force_estimate_N = 0.8;
     m.max_indentation_mm = 0.4;
+    m.slip_markers = 7;
   }
   return m;
 }
@@ -63,12 +64,12 @@ TEST(EpisodeDump, TactileRowsLeaveTheCentroidEmptyWithoutContactAndTheDepthWitho
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0],
             "capture_s,delivered_s,finger,in_contact,contact_area_mm2,centroid_x_mm,centroid_y_mm,"
-            "normal_force_estimate_N,max_indentation_mm,shear_x_mm,shear_y_mm,slip_indicator,file,mm_per_px");
+            "normal_force_estimate_N,max_indentation_mm,shear_x_mm,shear_y_mm,slip_indicator,file,mm_per_px,slip_markers");
   // (0, 0) would be a contact at the field's centre: without contact the two cells are empty.
-  EXPECT_EQ(rows[1], "0.017000,0.029000,0,0,0,,,0,0,0,0,0,tactile/left_0000_t000.0170s.png,0.0625");
-  EXPECT_EQ(rows[2], "0.050000,0.062000,1,1,12.5,1.5,-2.25,0.8,0.4,0,0,0,tactile/right_0000_t000.0500s.png,0.0625");
+  EXPECT_EQ(rows[1], "0.017000,0.029000,0,0,0,,,0,0,0,0,0,tactile/left_0000_t000.0170s.png,0.0625,0");
+  EXPECT_EQ(rows[2], "0.050000,0.062000,1,1,12.5,1.5,-2.25,0.8,0.4,0,0,0,tactile/right_0000_t000.0500s.png,0.0625,7");
   // A 0 N force would read as a pad that touches without pressing: the two cells are empty.
-  EXPECT_EQ(rows[3], "0.050000,0.062000,0,1,12.5,1.5,-2.25,,,0,0,0,tactile/left_0001_t000.0500s.png,0.0625");
+  EXPECT_EQ(rows[3], "0.050000,0.062000,0,1,12.5,1.5,-2.25,,,0,0,0,tactile/left_0001_t000.0500s.png,0.0625,7");
   EXPECT_TRUE(fs::exists(dir / "tactile" / "left_0000_t000.0170s.png"));
   EXPECT_TRUE(fs::exists(dir / "tactile" / "right_0000_t000.0500s.png"));
   fs::remove_all(dir);

@@ -287,6 +287,8 @@ TEST(GelSight, SlipIndicatorRisesWhenTheRimLetsGo) {
   EXPECT_GT(slipping.slip_indicator, 0.25);
   EXPECT_EQ(pad.diagnostics().markers_lost, 0);
   EXPECT_GE(pad.diagnostics().markers_in_contact, stuck_markers);
+  EXPECT_EQ(stuck.slip_markers, stuck_markers);  // what the fraction is over, as the message says
+  EXPECT_EQ(slipping.slip_markers, pad.diagnostics().markers_in_contact);
 }
 
 // A marker the tracker cannot find within its search radius (0.9 mm) of its rest position is
