@@ -130,8 +130,12 @@ int run(const RunOptions& o) {
       try {
         methodFlags(o.method);
       } catch (const InputError&) {
+        // Named as the help names them (CLI spelling); scenario and campaign files use '_'.
+        std::string names = methodNames(), given = o.method;
+        std::replace(names.begin(), names.end(), '_', '-');
+        std::replace(given.begin(), given.end(), '_', '-');
         throw InputError("command line", "--method",
-                         "unknown grasp method '" + o.method + "'; expected one of " + methodNames() + " (or with '-' for '_')");
+                         "unknown grasp method '" + given + "'; expected one of " + names + " (or with '_' for '-')");
       }
 #endif
       // At least one 2 ms control cycle, at most an hour of simulated time: beyond it the limit's

@@ -370,3 +370,16 @@ TEST(TwinRun, FolderOrEmptyFileAsScenarioIsBadInput) {
   EXPECT_NE(out.find("holds no settings"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(dir / "o"));
 }
+
+// A mistyped method is named back as typed, with the methods spelled as the help spells them.
+TEST(TwinRun, AnUnknownMethodIsNamedWithTheMethodsThereAre) {
+  const fs::path dir = freshDir("twin_unknown_method");
+  std::string out;
+  EXPECT_EQ(runTwin("run " + defaultScenario() + " --method no-tactil --out " + (dir / "o").string(), &out), 2) << out;
+  EXPECT_NE(out.find("unknown grasp method 'no-tactil'; expected one of full, no-tactile, no-semantic, impedance, "
+                     "vision-only"),
+            std::string::npos)
+      << out;
+  EXPECT_FALSE(fs::exists(dir / "o"));
+  fs::remove_all(dir);
+}
