@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "apps/cli_checks.h"
+#include "apps/run_folders.h"
 #include "core/atomic_file.h"
 #include "core/config_overrides.h"
 #include "core/error.h"
@@ -46,37 +47,6 @@ struct RunOptions {
   std::vector<std::string> set;  // --set KEY=VALUE, in order
 };
 
-/// Images already in a dump folder stay where this run writes none of the same name, so a folder
-/// reused for a shorter episode mixes two runs: say so (nothing is deleted).
-/// Called once the folder is locked, so that a second run never counts the images of the one writing.
-void warnAboutEarlierDump(const std::string& dump_dir) {
-  std::size_t images = 0;
-  for (const char* sub : {"", "camera", "tactile"}) {  // "": the contact sheet and depth preview
-    std::error_code ec;
-    for (std::filesystem::directory_iterator it(std::filesystem::path(dump_dir) / sub, ec), end; !ec && it != end;
-         it.increment(ec))
-      if (it->path().extension() == ".png") ++images;
-  }
-  if (images > 0)
-    std::cerr << "twin run: warning: " << dump_dir << " already holds " << images << (images == 1 ? " image" : " images")
-              << " of an earlier dump; images of the same name are overwritten and the others stay (a depth "
-                 "preview too, where this run films nothing), and its CSVs are replaced when this run ends (dump "
-                 "into an empty folder for one episode alone)"
-              << std::endl;
-}
-
-/// Which option named the folder a path lies in (both when neither can be told).
-std::string optionOfFolder(const std::filesystem::path& path, const RunOptions& o) {
-  const auto within = [&](const std::string& folder) {
-    if (folder.empty()) return false;
-    const std::filesystem::path rel = path.lexically_normal().lexically_relative(std::filesystem::path(folder).lexically_normal());
-    return !rel.empty() && *rel.begin() != "..";
-  };
-  const bool out = within(o.out_dir), dump = within(o.dump_dir);
-  if (out == dump) return "another --out or --dump";
-  return out ? "another --out" : "another --dump";
-}
-
 #ifdef TWIN_HAVE_SENSORS
 /// The dump's name stamps for an episode of at most max_s, from its fastest image stream.
 DumpStampWidths stampWidths(const SensorRigSettings& sensors, double max_s) {
@@ -106,20 +76,31 @@ void finishDump(EpisodeDump& dump, bool camera_enabled) {
 }
 #endif
 
-int run(const RunOptions& o) {
+int run(RunOptions o) {
+  // Folders as paths, not as typed: "o/x/../d" would make o/x on its way to o/d, and a failed run
+  // could not take it away again.
+  for (std::string* folder : {&o.out_dir, &o.dump_dir})
+    if (!folder->empty()) *folder = std::filesystem::path(*folder).lexically_normal().string();
   const InterruptScope interrupt_scope;  // Ctrl-C ends the trial early and keeps what it produced
   std::vector<ConfigOverride> overrides;  // --set, parsed before anything else
   std::filesystem::path trace_tmp;  // set once opened; removed again if the run fails
-  std::filesystem::path made_out;   // the --out folder, if this run made it; removed again if the run fails and it is empty
-  std::filesystem::path made_dump;  // the same for --dump (an EpisodeDump that received nothing empties it)
+  FolderToMake made_out, made_dump;  // what this run creates; what of it is left empty goes again if it fails
+#ifdef TWIN_HAVE_SENSORS
+  // Outside the try, so that a failed run can tell whether its dump received anything.
+  std::unique_ptr<EpisodeDump> dump;
+#endif
   auto fail = [&](std::string message, int rc) {
     std::error_code ignored;
     if (!trace_tmp.empty()) std::filesystem::remove(trace_tmp, ignored);
-    for (const std::filesystem::path& made : {made_out, made_dump})
-      if (!made.empty() && std::filesystem::is_empty(made, ignored)) std::filesystem::remove(made, ignored);
-    // What the sensors delivered before the failure stays, the CSVs under their .partial names.
-    if (!o.dump_dir.empty() && std::filesystem::exists(std::filesystem::path(o.dump_dir) / "ft.csv.partial", ignored))
+#ifdef TWIN_HAVE_SENSORS
+    // What the sensors delivered before the failure stays, the CSVs under their .partial names; a
+    // dump that received nothing removes its files as it goes (episode_dump.h).
+    if (dump && !dump->receivedNothing())
       message += "; the sensors' data delivered until then are in " + o.dump_dir + " (its CSVs as *.csv.partial)";
+    dump.reset();
+#endif
+    for (int pass = 0; pass < 2; ++pass)  // either may hold the other
+      for (const FolderToMake* made : {&made_dump, &made_out}) removeIfLeftEmpty(*made);
     std::cerr << "twin run: error: " << message << std::endl;
     return rc;
   };
@@ -168,8 +149,8 @@ int run(const RunOptions& o) {
                        "(the scripted grasp, without --method, runs with the camera off)");
 #endif
 #endif
-    if (!std::filesystem::exists(o.out_dir)) made_out = o.out_dir;
-    if (!o.dump_dir.empty() && !std::filesystem::exists(o.dump_dir)) made_dump = o.dump_dir;
+    made_out = folderToMake(o.out_dir);
+    if (!o.dump_dir.empty()) made_dump = folderToMake(o.dump_dir);
     std::filesystem::create_directories(o.out_dir);
     // One twin run per folder at a time (core/folder_lock.h), held until its files are in place.
     std::vector<FolderLock> locks;
@@ -194,7 +175,6 @@ int run(const RunOptions& o) {
     EpisodeSummary s;
     if (!o.method.empty()) {
 #ifdef TWIN_HAVE_CONTROLLER
-      std::unique_ptr<EpisodeDump> dump;
       if (!o.dump_dir.empty()) dump = std::make_unique<EpisodeDump>(o.dump_dir, stampWidths(sensors, o.max_duration_s));
       ClosedLoopOptions options;
       options.method = o.method;
@@ -209,13 +189,13 @@ int run(const RunOptions& o) {
       s = runScriptedEpisode(scenario, trace, &std::cerr);
     } else {
 #ifdef TWIN_HAVE_SENSORS
-      EpisodeDump dump(o.dump_dir, stampWidths(sensors, scenario.durationSeconds()));
-      SensorRig rig(sensors, scenario.seed, dump);
+      dump = std::make_unique<EpisodeDump>(o.dump_dir, stampWidths(sensors, scenario.durationSeconds()));
+      SensorRig rig(sensors, scenario.seed, *dump);
       if (sensors.camera_enabled) std::cerr << "twin run: sensors on, camera rendered by " << rig.rendererName() << std::endl;
       else std::cerr << "twin run: sensors on, camera off (sensors.camera_enabled: false)" << std::endl;
       s = runScriptedEpisode(scenario, trace, &std::cerr, &rig);
       s.camera_renderer = rig.rendererName();
-      finishDump(dump, sensors.camera_enabled);
+      finishDump(*dump, sensors.camera_enabled);
 #else
       throw InputError("command line", "--dump", "this build has no sensor emulators (configure with -DTWIN_WITH_SENSORS=ON)");
 #endif
@@ -259,7 +239,7 @@ int run(const RunOptions& o) {
   } catch (const std::filesystem::filesystem_error& e) {
     // An output folder that cannot be made or written (--out or --dump under a file, no permission).
     return fail(e.path1().string() + ": " + e.code().message() + " (cannot create or write the output folder; choose " +
-                    optionOfFolder(e.path1(), o) + ")",
+                    optionOfFolder(e.path1(), o.out_dir, o.dump_dir) + ")",
                 2);
 #ifdef TWIN_HAVE_SENSORS
   } catch (const sensors::ImageWriteError& e) {

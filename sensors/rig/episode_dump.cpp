@@ -57,6 +57,16 @@ EpisodeDump::EpisodeDump(const std::string& dir, const DumpStampWidths& widths) 
     const std::filesystem::path folder = std::filesystem::path(dir) / sub;
     if (std::filesystem::create_directories(folder)) made_folders_.push_back(folder.string());
   }
+  try {
+    openCsvs();
+  } catch (...) {
+    removeWhatItMade();  // no destructor runs for an object whose constructor threw
+    throw;
+  }
+}
+
+void EpisodeDump::openCsvs() {
+  const std::string& dir = dir_;
   ft_csv_ = openCsv(dir + "/ft.csv", "capture_s,delivered_s,fx_N,fy_N,fz_N,tx_Nm,ty_Nm,tz_Nm,saturated\n");
   tactile_csv_ = openCsv(dir + "/tactile.csv",
                          "capture_s,delivered_s,finger,in_contact,contact_area_mm2,centroid_x_mm,centroid_y_mm,"
@@ -125,11 +135,16 @@ void EpisodeDump::onCameraFrame(const CameraFrameMsg& m, TimeUs delivered_us) {
 }
 
 EpisodeDump::~EpisodeDump() {
-  if (finished_ || !receivedNothing()) return;
+  if (!finished_ && receivedNothing()) removeWhatItMade();
+}
+
+void EpisodeDump::removeWhatItMade() noexcept {
   std::error_code ignored;  // best effort: this runs while the run's own error is on its way
   for (std::ofstream* csv : {&ft_csv_, &tactile_csv_, &camera_csv_}) csv->close();
-  for (const char* name : {"ft.csv", "tactile.csv", "camera.csv"})
-    std::filesystem::remove(dir_ + "/" + name + kPartial, ignored);
+  for (const char* name : {"ft.csv", "tactile.csv", "camera.csv"}) {
+    const std::string path = dir_ + "/" + name + kPartial;
+    if (std::filesystem::is_regular_file(path, ignored)) std::filesystem::remove(path, ignored);  // not a folder in its way
+  }
   for (const std::string& folder : made_folders_)
     if (std::filesystem::is_empty(folder, ignored)) std::filesystem::remove(folder, ignored);
 }

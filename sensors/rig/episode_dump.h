@@ -53,6 +53,9 @@ class EpisodeDump : public MessageSink {
   bool receivedNothing() const { return wrench_samples_ == 0 && camera_frames_ == 0 && tactileFrames() == 0; }
 
  private:
+  void openCsvs();
+  /// The header-only CSVs, and the camera/ and tactile/ folders this dump created if still empty.
+  void removeWhatItMade() noexcept;
   /// A camera frame kept for the contact sheet and the depth preview.
   struct SheetFrame {
     TimeUs capture_us;

@@ -88,6 +88,13 @@ TEST(TwinRun, UnwritableOutputFolderIsAClearError) {
                     &out),
             2);
   EXPECT_NE(out.find((dir / "a_file" / "d").string()), std::string::npos) << out;
+  EXPECT_NE(out.find("choose another --dump)"), std::string::npos) << out;
+  // A --dump inside --out is the --dump's folder: the deeper option is named.
+  std::ofstream(dir / "o" / "d") << "not a folder\n";
+  EXPECT_EQ(runTwin("run " + scenario + " --out " + (dir / "o").string() + " --dump " + (dir / "o" / "d" / "x").string(),
+                    &out),
+            2);
+  EXPECT_NE(out.find("choose another --dump)"), std::string::npos) << out;
   EXPECT_EQ(slurp(dir / "o" / "summary.json"), kEarlierSummary);
   EXPECT_FALSE(fs::exists(dir / "o" / "trace.csv.tmp"));
   fs::remove_all(dir);
@@ -102,11 +109,18 @@ TEST(TwinRun, EnvironmentErrorHasItsOwnExitCode) {
   std::string out;
   setenv("TWIN_EGL_PLATFORM", "no_such_platform", 1);
   const int rc = runTwin("run " + scenario + " --out " + (dir / "o").string() + " --dump " + (dir / "d").string(), &out);
-  unsetenv("TWIN_EGL_PLATFORM");
   EXPECT_EQ(rc, 4) << out;
   EXPECT_NE(out.find("TWIN_EGL_PLATFORM"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(dir / "o")) << out;
   EXPECT_FALSE(fs::exists(dir / "d")) << out;
+  EXPECT_EQ(out.find(".csv.partial"), std::string::npos) << "nothing was delivered: " << out;
+  // Nested folders, the dump's inside the trace's and named through a '..': all of them go.
+  EXPECT_EQ(runTwin("run " + scenario + " --out " + (dir / "o").string() + " --dump " + (dir / "o" / "x" / ".." / "y" / "d").string(),
+                    &out),
+            4)
+      << out;
+  unsetenv("TWIN_EGL_PLATFORM");
+  EXPECT_TRUE(fs::is_empty(dir)) << out;
   fs::remove_all(dir);
 }
 
@@ -161,7 +175,7 @@ TEST(TwinRun, BadOptionsAreErrorsBeforeAnythingIsWritten) {
   std::string out;
   EXPECT_EQ(runTwin("run " + scenario + " --out " + out_dir + " --method bogus", &out), 2);
   EXPECT_NE(out.find("'--method'"), std::string::npos) << out;
-  EXPECT_NE(out.find("no_tactile"), std::string::npos) << out;  // the valid names are listed
+  EXPECT_NE(out.find("no-tactile"), std::string::npos) << out;  // the valid names are listed
   EXPECT_EQ(runTwin("run " + scenario + " --out " + out_dir + " --method full --max-duration -5", &out), 2);
   EXPECT_NE(out.find("'--max-duration'"), std::string::npos) << out;
   // Positive but no duration: the limit's microseconds overflowed and the trial ended before its

@@ -61,8 +61,10 @@ TEST(TwinRunFolderLock, AFolderAnotherRunIsWritingIsRefusedAndKeepsItsFiles) {
     EXPECT_EQ(runTwin(shortClosedLoop(dir / "o", "--dump " + (dir / "d").string()), &out), 2) << out;
     EXPECT_NE(out.find((dir / "d").string() + ": another twin run is writing to this folder"), std::string::npos) << out;
     EXPECT_NE(out.find("choose another --dump"), std::string::npos) << out;
-    // The images there are the writing run's, not an earlier dump's: no warning that says they are.
+    // The images there are the writing run's, not an earlier dump's: no warning that says they are,
+    // nor that this run left data there.
     EXPECT_EQ(out.find("already holds"), std::string::npos) << out;
+    EXPECT_EQ(out.find(".csv.partial"), std::string::npos) << out;
   }
   EXPECT_EQ(slurp(dir / "o" / "summary.json"), kEarlierSummary);
   EXPECT_EQ(slurp(dir / "d" / "camera" / "rgb_0000_t000.0330s.png"), "the other run's");

@@ -288,3 +288,17 @@ TEST(EpisodeDump, AnUnfinishedDumpRemovesWhatItMadeOnlyWhenItReceivedNothing) {
   EXPECT_EQ(lines(dir / "ft.csv"), std::vector<std::string>{"earlier"});
   fs::remove_all(dir);
 }
+
+// A dump that cannot even open its CSVs (here a folder holds tactile.csv.partial's name) throws,
+// and takes away what it had made by then: no destructor runs after a constructor that threw.
+TEST(EpisodeDump, ADumpThatCannotStartLeavesNothingOfItsOwn) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "twin_episode_dump_blocked";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "tactile.csv.partial" / "x");
+  EXPECT_ANY_THROW(EpisodeDump dump(dir.string()));
+  EXPECT_FALSE(fs::exists(dir / "camera"));
+  EXPECT_FALSE(fs::exists(dir / "tactile"));
+  EXPECT_FALSE(fs::exists(dir / "ft.csv.partial"));
+  EXPECT_TRUE(fs::exists(dir / "tactile.csv.partial" / "x")) << "not the dump's: kept";
+  fs::remove_all(dir);
+}
