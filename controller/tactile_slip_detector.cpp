@@ -27,7 +27,11 @@ void TactileSlipDetector::update(const TactileMsg& msg) {
     p.shear_rate += a * (shear_rate - p.shear_rate);
     p.force_rate += a * (force_rate - p.force_rate);
   }
-  const bool enough_markers = msg.slip_markers >= settings_.min_indicator_markers;
+  // A sparse marker grid may never hold 10 in a contact: there a quarter of the grid (at least 3,
+  // the fewest a rigid fit takes) is enough, or the indicator would never be scored at all.
+  const int grid = static_cast<int>(msg.markers.size());
+  const int needed = std::min(settings_.min_indicator_markers, std::max(3, grid / 4));
+  const bool enough_markers = msg.slip_markers >= needed;
   if (enough_markers && !p.has_baseline) {
     p.indicator_baseline = msg.slip_indicator;  // the contact's first frame with enough markers: the reference
     p.has_baseline = true;

@@ -26,7 +26,8 @@ struct SlipDetectorSettings {
   double filter_tau_s = 0.03;              ///< low-pass of the rates (tactile frames are noisy)
   double indicator_baseline_tau_s = 1.0;   ///< slow average the indicator is compared against
   /// Frames with fewer in-contact markers (TactileMsg::slip_markers) do not score the indicator nor
-  /// move its baseline: a fraction of fewer than 10 moves in steps above 0.1 (a score of 0.29).
+  /// move its baseline: a fraction of fewer than 10 moves in steps above 0.1 (a score of 0.29). On a
+  /// grid of fewer than 40 markers, a quarter of the grid (at least 3) instead.
   int min_indicator_markers = 10;
 };
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -146,11 +147,14 @@ long long ConfigNode::integer(const std::string& key, long long fallback, long l
   long long v = 0;
   double d = 0;
   // A whole number written as a number (1e5, 66000.0) is that whole number: YAML calls it a float,
-  // a user does not. Within 2^53, where a double holds every whole number exactly.
+  // a user does not. Only as written, with no fraction digit other than 0 (1.0000000000000001 is
+  // 1 as a double, and not a whole number), and within 2^53, where a double holds each one exactly.
   constexpr double kExactDouble = 9007199254740992.0;
+  static const std::regex whole_as_number(R"([+-]?[0-9]+(\.0*)?([eE]\+?[0-9]+)?)");
   if (!plainScalar(n)) fail(key, "expected an integer, found " + describe(n));
   if (!YAML::convert<long long>::decode(n, v)) {
-    if (!YAML::convert<double>::decode(n, d) || !(std::abs(d) <= kExactDouble) || d != std::floor(d))
+    if (!std::regex_match(n.Scalar(), whole_as_number) || !YAML::convert<double>::decode(n, d) ||
+        !(std::abs(d) <= kExactDouble) || d != std::floor(d))
       fail(key, "expected an integer, found " + describe(n));
     v = static_cast<long long>(d);
   }

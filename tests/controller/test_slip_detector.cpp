@@ -7,8 +7,9 @@
 namespace twin {
 namespace {
 
-TactileMsg frame(TimeUs t, double indicator, double shear_x_mm, double force_N, int markers = 30) {
+TactileMsg frame(TimeUs t, double indicator, double shear_x_mm, double force_N, int markers = 30, int grid = 63) {
   TactileMsg m;
+  m.markers.resize(grid);  // the default 7 x 9 grid
   m.finger = 0;
   m.capture_us = t;
   m.in_contact = true;
@@ -78,6 +79,12 @@ TEST(TactileSlipDetector, TheBaselineStartsWithEnoughMarkersAndFewMarkersScoreNo
   e.update(frame(t, 0.0, 0, 0.3, 12));
   for (int i = 0; i < 10; ++i) e.update(frame(t += kFrame_us, 0.67, 0, 1.0));
   EXPECT_GT(e.score(), 1.0);
+  // A sparse grid (3 x 5) never holds 10 markers in a contact: a quarter of it is enough there.
+  TactileSlipDetector sparse;
+  t = 0;
+  sparse.update(frame(t, 0.0, 0, 0.3, 4, 15));
+  for (int i = 0; i < 10; ++i) sparse.update(frame(t += kFrame_us, 0.75, 0, 1.0, 4, 15));
+  EXPECT_GT(sparse.score(), 1.0);
 }
 
 }  // namespace

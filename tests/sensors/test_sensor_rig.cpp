@@ -418,18 +418,19 @@ TEST(SensorRig, AGlossyObjectShowsHighlightsAndLosesDepthWhereTheMatteOneDoesNot
   const CameraFrameMsg g = camera.capture(glossy_render.update(home.scene), 0, r2);
   // The same seed draws the same noise: the pixels whose colour differs are the ball's.
   int ball = 0, brighter = 0, lost_depth = 0;
-  std::size_t nearest = 0;
+  std::size_t nearest = m.depth_mm.size();  // the ball's pixel nearest the camera, once one is found
   for (std::size_t i = 0; i < m.depth_mm.size(); ++i) {
     const int lm = m.rgb[3 * i] + m.rgb[3 * i + 1] + m.rgb[3 * i + 2], lg = g.rgb[3 * i] + g.rgb[3 * i + 1] + g.rgb[3 * i + 2];
     if (lm == lg && m.depth_mm[i] == g.depth_mm[i]) continue;
     ++ball;
     brighter += lg >= 600 && lm < 600;
     lost_depth += m.depth_mm[i] > 0 && g.depth_mm[i] == 0;
-    if (m.depth_mm[i] > 0 && (m.depth_mm[nearest] == 0 || m.depth_mm[i] < m.depth_mm[nearest])) nearest = i;
+    if (m.depth_mm[i] > 0 && (nearest == m.depth_mm.size() || m.depth_mm[i] < m.depth_mm[nearest])) nearest = i;
   }
+  ASSERT_LT(nearest, m.depth_mm.size()) << "no ball pixel with depth";
   std::printf("glossy ball: %d pixels, %d near white that were not, %d lost depth; nearest %u mm -> %u\n", ball,
               brighter, lost_depth, unsigned{m.depth_mm[nearest]}, unsigned{g.depth_mm[nearest]});
-  ASSERT_GT(ball, 500);
+  EXPECT_GT(ball, 500);
   EXPECT_GT(brighter, 10);
   EXPECT_GT(m.depth_mm[nearest], 0);
   EXPECT_EQ(g.depth_mm[nearest], 0);  // the mirror spot

@@ -76,7 +76,8 @@ TEST(Config, QuotedNumbersAndFlagsAreTextNotValues) {
 // as the messages say. A whole number may be written as any number that is one (1e5, 66000.0).
 TEST(Config, FlagsAreTrueOrFalseAndWholeNumbersMayBeWrittenAsNumbers) {
   auto c = ConfigNode::loadString("a: yes\nb: on\nc: y\nd: True\ne: FALSE\nf: 1\n"
-                                  "p: 1e5\nq: 66000.0\nr: 1.5\ns: 1e300\nt: -4.0\n",
+                                  "p: 1e5\nq: 66000.0\nr: 1.5\ns: 1e300\nt: -4.0\nu: 1.0000000000000001\n"
+                                  "v: 9.007199254740993e15\nw: 4503599627370496.5\n",
                                   "f.yaml");
   for (const char* key : {"a", "b", "c", "f"}) {
     try {
@@ -93,7 +94,8 @@ TEST(Config, FlagsAreTrueOrFalseAndWholeNumbersMayBeWrittenAsNumbers) {
   EXPECT_EQ(c.integer("p", 0, 0, 1'000'000), 100'000);
   EXPECT_EQ(c.integer("q", 0, 0, 1'000'000), 66'000);
   EXPECT_EQ(c.integer("t", 0, -10, 10), -4);
-  for (const char* key : {"r", "s"}) EXPECT_THROW(c.integer(key, 0, 0, 1'000'000), InputError) << key;
+  // Not whole as written, though some are as doubles (u is 1.0, w is 2^52, v rounds to 2^53).
+  for (const char* key : {"r", "s", "u", "v", "w"}) EXPECT_THROW(c.integer(key, 0, -1, 1LL << 62), InputError) << key;
   try {
     c.integer("p", 0, 0, 10);
     FAIL();
