@@ -11,7 +11,9 @@
 
 namespace twin {
 
-/// Joint encoders and motor currents of the arm and the gripper (no latency beyond one tick).
+/// Joint encoders and torques of the arm, read at the controller's tick, and the gripper's opening
+/// and squeeze force as its status stream last delivered them (sensors/gripper_status.h: 200 Hz,
+/// 5 ms late, quantised to its status bytes).
 struct JointStateMsg {
   TimeUs capture_us = 0;
   std::array<double, 6> q_rad{};          ///< arm joint angles

@@ -15,18 +15,20 @@ struct SensorTiming {
   TimeUs tactile_period_us = 33'000;  ///< nominal 30 Hz (see above); a GelSight Mini runs at 25 fps = 40'000
   TimeUs camera_period_us = 33'000;   ///< nominal 30 Hz RGB-D
   TimeUs controller_period_us = 2'000;  ///< impedance controller local cycle, 2 ms
+  TimeUs gripper_period_us = 5'000;     ///< gripper status, 200 Hz (sensors/gripper_status.h)
 
   TimeUs ft_latency_us = 4'000;        ///< F/T sampling + encoding, 4 ms
   TimeUs tactile_latency_us = 12'000;  ///< GelSight acquisition + GRU compression, 12 ms
   TimeUs camera_latency_us = 18'000;   ///< RGB-D acquisition + preprocessing, 18 ms
   TimeUs fusion_latency_us = 8'000;    ///< attention-based fusion, 8 ms
   TimeUs controller_latency_us = 3'500;  ///< controller update to actuation, 3.5 ms
+  TimeUs gripper_latency_us = 5'000;     ///< one status exchange at 200 Hz (an assumption)
 
   /// Sampling phases: a sensor captures when (t - phase) is a whole number of periods. The pads
   /// capture half a frame after the camera (17 ms: whole 0.5 ms and 1 ms steps), as unsynchronised
   /// sensors may, so that the images of the two, made off the physics thread, do not compete for
   /// the same core in the same milliseconds (docs/sensors.md, "What the sensors cost in a grasp").
-  TimeUs ft_phase_us = 0, tactile_phase_us = 17'000, camera_phase_us = 0;
+  TimeUs ft_phase_us = 0, tactile_phase_us = 17'000, camera_phase_us = 0, gripper_phase_us = 0;
 
   static double rateHz(TimeUs period_us) { return 1e6 / static_cast<double>(period_us); }
   /// Scene change to first reacting actuation along the slowest (camera) path:

@@ -92,7 +92,8 @@ std::string defaultTimingMisfit(const SensorTiming& t, TimeUs step_us) {
       {"ft", {t.ft_period_us, t.ft_phase_us}},
       {"tactile", {t.tactile_period_us, t.tactile_phase_us}},
       {"camera", {t.camera_period_us, t.camera_phase_us}},
-      {"controller", {t.controller_period_us, 0}}};
+      {"controller", {t.controller_period_us, 0}},
+      {"gripper", {t.gripper_period_us, t.gripper_phase_us}}};
   for (const auto& [key, period_phase] : sensors) {
     const std::string misfit = defaultStepMisfit(std::string("sensors.timing.") + key, period_phase.first, period_phase.second, step_us);
     if (!misfit.empty()) return misfit;
@@ -102,7 +103,7 @@ std::string defaultTimingMisfit(const SensorTiming& t, TimeUs step_us) {
 
 SensorTiming loadSensorTiming(const ConfigNode& node, TimeUs step_us, const SensorTiming& defaults) {
   if (step_us <= 0) throw InputError(node.file(), node.path(), "physics step must be positive, found " + std::to_string(step_us) + " us");
-  node.allowOnly({"ft", "tactile", "camera", "controller", "fusion"});
+  node.allowOnly({"ft", "tactile", "camera", "controller", "gripper", "fusion"});
   SensorTiming t = defaults;
   struct Sensor {
     const char* key;
@@ -113,7 +114,8 @@ SensorTiming loadSensorTiming(const ConfigNode& node, TimeUs step_us, const Sens
   const Sensor sensors[] = {{"ft", &t.ft_period_us, &t.ft_latency_us, &t.ft_phase_us},
                             {"tactile", &t.tactile_period_us, &t.tactile_latency_us, &t.tactile_phase_us},
                             {"camera", &t.camera_period_us, &t.camera_latency_us, &t.camera_phase_us},
-                            {"controller", &t.controller_period_us, &t.controller_latency_us, nullptr}};
+                            {"controller", &t.controller_period_us, &t.controller_latency_us, nullptr},
+                            {"gripper", &t.gripper_period_us, &t.gripper_latency_us, &t.gripper_phase_us}};
   for (const Sensor& s : sensors) {
     const auto sub = node.optionalMap(s.key);
     if (!sub) {

@@ -4,6 +4,7 @@
 //   tactile:    {rate_Hz | period_us, latency_ms, phase_us: 17000 (half a frame after the camera)}
 //   camera:     {rate_Hz | period_us, latency_ms, phase_us}
 //   controller: {rate_Hz | period_us, latency_ms}
+//   gripper:    {rate_Hz: 200 | period_us: 5000, latency_ms: 5, phase_us: 0}  (its status, gripper_status.h)
 //   fusion:     {latency_ms}
 // A period (given or 1/rate) must be a positive whole number of microseconds and a whole number of
 // physics steps (step_us): a sensor sampled between ticks cannot exist in a fixed-step twin.

@@ -64,15 +64,23 @@ Vector6d homeConfiguration() {
   return q;
 }
 
-JointStateMsg readJoints(const RobotMultibody& robot, const Vector6d& tau, TimeUs t) {
+/// The arm's encoders at this tick (the UR's 500 Hz interface runs at the controller's 2 ms); the
+/// gripper as its status stream last delivered it (sensors/gripper_status.h).
+JointStateMsg readJoints(const RobotMultibody& robot, const Vector6d& tau, TimeUs t, const GripperStatus& gripper) {
   JointStateMsg j;
   j.capture_us = t;
   const Vector6d q = robot.armPositions(), dq = robot.armVelocities();
   for (int i = 0; i < 6; ++i) j.q_rad[i] = q[i], j.dq_rad_s[i] = dq[i], j.tau_Nm[i] = tau[i];
-  const Eigen::Vector2d f = robot.fingerPositions(), force = robot.fingerForces();
-  j.gripper_width_m = 0.085 - f.sum();  // docs/robot.md: 85 mm open, each finger closes 42.5 mm
-  j.gripper_force_N = 0.5 * (force[0] + force[1]);
+  j.gripper_width_m = gripper.width_m;
+  j.gripper_force_N = gripper.force_N;
   return j;
+}
+
+/// The gripper's true state, which only its status sensor reads.
+void sampleGripper(GripperStatusSensor& status, const RobotMultibody& robot, TimeUs now_us) {
+  const Eigen::Vector2d f = robot.fingerPositions(), force = robot.fingerForces();
+  // docs/robot.md: 85 mm open, each finger closes 42.5 mm; the squeeze is the fingers' mean.
+  status.afterStep(now_us, 0.085 - f.sum(), 0.5 * (force[0] + force[1]));
 }
 
 /// "from->to: reason", with commas replaced so the text stays one CSV cell.
@@ -120,6 +128,10 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
   InboxSink sink(options.dump);
   SensorRig rig(sensors, scenario.seed, sink);
   rig.start(scene);
+  const SensorTiming& timing = sensors.timing;
+  GripperStatusSensor gripper_status(sensors.gripper, timing.gripper_period_us, timing.gripper_phase_us,
+                                     timing.gripper_latency_us);
+  sampleGripper(gripper_status, robot, world.time());
 
   const ControllerConfig config = closedLoopControllerConfig(sensors.timing, scenario.controller);
   std::unique_ptr<ControlPolicy> controller = makeController(options.method, scene.description(), config);
@@ -157,7 +169,7 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
   while (world.time() < end_us && !controller->finished()) {
     const TimeUs t = world.time();
     if (t % config.control_period_us == 0) {
-      sink.inbox.joints = readJoints(robot, tau, t);
+      sink.inbox.joints = readJoints(robot, tau, t, gripper_status.latest());
       command_line.push(controller->update(t, sink.inbox), t);
       sink.clear();
     }
@@ -182,6 +194,7 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
     gripper.update(world.stepSeconds());
     world.step();
     rig.afterStep(scene, world.time());
+    sampleGripper(gripper_status, robot, world.time());
     if (outcome.endsTrial(observer.checkStep(), toSeconds(world.time()), sum)) break;  // a blow-up or a fall off the table
     if (interruptRequested()) {  // Ctrl-C: the caller writes out what the trial has produced so far
       sum.interrupted = true;

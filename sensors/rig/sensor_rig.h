@@ -16,6 +16,7 @@
 #include "sensors/delay_line.h"
 #include "sensors/ft_sensor_model.h"
 #include "sensors/gelsight_model.h"
+#include "sensors/gripper_status.h"
 #include "sensors/rgbd_camera.h"
 #include "sensors/ordered_worker.h"
 #include "sensors/rig/pad_contact_input.h"
@@ -48,6 +49,8 @@ struct SensorRigSettings {
   std::vector<sensors::Light> lights = defaultSceneLights();
   /// How the object looks to the camera (sensors.object_appearance).
   SceneRender::Appearance object_appearance;
+  /// The gripper status's resolutions (sensors.gripper); its rate and latency are in timing.
+  GripperStatusSettings gripper;
 };
 
 /// The default camera pose: about 0.43 m from the default object, looking down at it from the front left.

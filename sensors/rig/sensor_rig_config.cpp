@@ -60,7 +60,7 @@ sensors::Light loadLight(const ConfigNode& n) {
 }  // namespace
 
 SensorRigSettings loadSensorRigSettings(const ConfigNode& n, TimeUs step_us) {
-  n.allowOnly({"timing", "camera_enabled", "camera", "lights", "object_appearance", "tactile", "ft"});
+  n.allowOnly({"timing", "camera_enabled", "camera", "lights", "object_appearance", "tactile", "ft", "gripper"});
   SensorRigSettings s = defaultSensorRigSettings();
   s.camera_enabled = n.boolean("camera_enabled", true);
   // The F/T preset first: the FT 300 streams at its own 100 Hz, and the timing's checks (a phase
@@ -106,6 +106,12 @@ SensorRigSettings loadSensorRigSettings(const ConfigNode& n, TimeUs step_us) {
       if (!(v >= 0 && v <= 1)) a->fail("albedo", "expected three numbers in [0, 1] (linear RGB)");
     look.albedo = Eigen::Vector3f(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
     look.specular = static_cast<float>(a->numberIn("specular", look.specular, 0.0, 1.0));
+  }
+  if (auto g = n.optionalMap("gripper")) {
+    // 0 reads the simulator's value unquantised; at most a tenth of the stroke and of the force range.
+    g->allowOnly({"width_resolution_mm", "force_resolution_N"});
+    s.gripper.width_resolution_m = 1e-3 * g->numberIn("width_resolution_mm", 1e3 * s.gripper.width_resolution_m, 0.0, 8.5);
+    s.gripper.force_resolution_N = g->numberIn("force_resolution_N", s.gripper.force_resolution_N, 0.0, 23.5);
   }
   if (auto t = n.optionalMap("tactile")) {
     s.gelsight = loadGelSightParams(*t);

@@ -2,7 +2,9 @@
 // The scenario's `sensors:` section: timing, camera_enabled, camera (pose, intrinsics, depth and RGB models,
 // light level and colour temperature), lights (the scene's lights: kind, direction or position,
 // colour, intensity; at most 4), tactile pads (gel, optics, pipeline, degradation) and the wrist F/T
-// (preset, age). Unknown keys and bad values are errors naming the file and the field.
+// (preset, age), and the gripper status's resolutions (gripper: {width_resolution_mm: 0.333,
+// force_resolution_N: 0.92}, sensors/gripper_status.h). Unknown keys and bad values are errors
+// naming the file and the field.
 //
 //   sensors:
 //     lights:                     # replaces the default key and fill lights (defaultSceneLights)

@@ -1,0 +1,28 @@
+#include "sensors/gripper_status.h"
+
+#include <cmath>
+
+namespace twin {
+
+GripperStatusSensor::GripperStatusSensor(const GripperStatusSettings& settings, TimeUs period_us, TimeUs phase_us,
+                                         TimeUs latency_us)
+    : settings_(settings), sampler_(period_us, phase_us), line_(latency_us) {
+  TWIN_DEMAND(settings.width_resolution_m >= 0 && settings.force_resolution_N >= 0, "resolutions must be >= 0");
+}
+
+double GripperStatusSensor::quantise(double value, double resolution) {
+  return resolution > 0 ? std::round(value / resolution) * resolution : value;
+}
+
+void GripperStatusSensor::afterStep(TimeUs now_us, double width_m, double force_N) {
+  if (sampler_.isDue(now_us)) {
+    GripperStatus s;
+    s.capture_us = now_us;
+    s.width_m = quantise(width_m, settings_.width_resolution_m);
+    s.force_N = quantise(force_N, settings_.force_resolution_N);
+    line_.push(s, now_us);
+  }
+  line_.popDue(now_us, [this](GripperStatus&& s, TimeUs) { latest_ = s; });
+}
+
+}  // namespace twin
