@@ -12,6 +12,7 @@
 #include "core/control_interface.h"
 #include "core/error.h"
 #include "core/interrupt.h"
+#include "core/message_checks.h"
 #include "sensors/delay_line.h"
 #include "sensors/rig/sensor_rig.h"
 #include "sensors/rig/sensor_rig_config.h"
@@ -35,10 +36,12 @@ class InboxSink : public MessageSink {
  public:
   explicit InboxSink(MessageSink* forward) : forward_(forward) {}
   void onWrench(const WrenchMsg& m, TimeUs d) override {
+    noteNonFinite("the wrist F/T", nonFiniteField(m), d);
     inbox.wrenches.push_back(m);
     if (forward_) forward_->onWrench(m, d);
   }
   void onTactile(const TactileMsg& m, TimeUs d) override {
+    noteNonFinite(m.finger == 0 ? "the left pad" : "the right pad", nonFiniteField(m), d);
     inbox.tactile.push_back(m);
     if (forward_) forward_->onTactile(m, d);
   }
@@ -52,9 +55,16 @@ class InboxSink : public MessageSink {
     inbox.frames.clear();
   }
   SensorInbox inbox;
+  /// The first message delivered with a value that is not finite, said ("" while none was).
+  const std::string& nonFinite() const { return non_finite_; }
 
  private:
+  void noteNonFinite(const char* sensor, const std::string& field, TimeUs delivered_us) {
+    if (field.empty() || !non_finite_.empty()) return;
+    non_finite_ = std::string(sensor) + " delivered a non-finite " + field + " at t = " + formatSeconds(toSeconds(delivered_us)) + " s";
+  }
   MessageSink* forward_;
+  std::string non_finite_;
 };
 
 /// A conventional UR home, elbow up and tool down, chosen without knowing where the object is.
@@ -195,6 +205,11 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
     world.step();
     rig.afterStep(scene, world.time());
     sampleGripper(gripper_status, robot, world.time());
+    if (!sink.nonFinite().empty()) {  // a sensor model's own NaN, before the controller reads it
+      sum.sim_failure = true;
+      sum.failure_reason = "simulation failure: " + sink.nonFinite();
+      break;
+    }
     if (outcome.endsTrial(observer.checkStep(), toSeconds(world.time()), sum)) break;  // a blow-up or a fall off the table
     if (interruptRequested()) {  // Ctrl-C: the caller writes out what the trial has produced so far
       sum.interrupted = true;
