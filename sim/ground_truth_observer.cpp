@@ -12,6 +12,8 @@
 namespace twin {
 namespace {
 
+constexpr double kArmReachLimit_m = 1.5;  // beyond the UR5e and gripper (blowUpReason)
+
 Eigen::Matrix3d edgeMatrix(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                            const Eigen::Vector3d& d) {
   Eigen::Matrix3d m;
@@ -165,6 +167,11 @@ std::string GroundTruthObserver::blowUpReason(bool fell_off_table) const {
       finite = finite && std::isfinite(X.getBasis()[r].x()) && std::isfinite(X.getBasis()[r].y()) &&
                std::isfinite(X.getBasis()[r].z());
     if (!finite) return "non-finite pad pose (the robot's state went NaN)";
+    // A robot can run away and stay finite: its chain then flies apart. The UR5e reaches 0.85 m
+    // and the gripper adds 0.2 m; a pad 1.5 m from the base (the world's origin) is no arm's.
+    const btVector3& o = X.getOrigin();
+    if (std::sqrt(o.x() * o.x() + o.y() * o.y() + o.z() * o.z()) > kArmReachLimit_m)
+      return "a pad 1.5 m or more from the robot's base, beyond any reach (the robot ran away)";
   }
   return "";
 }

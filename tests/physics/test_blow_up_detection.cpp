@@ -31,6 +31,12 @@ TEST(BlowUpDetection, ANonFinitePadPoseIsABlowUpEvenWithAFiniteObject) {
   pad_right.getWorldTransform().setIdentity();
   pad_left.getWorldTransform().getBasis()[2].setZ(std::numeric_limits<double>::infinity());
   EXPECT_EQ(observer.checkStep().blow_up, "non-finite pad pose (the robot's state went NaN)");
+  // A runaway robot can stay finite: its pads then fly beyond any reach of the arm.
+  pad_left.getWorldTransform().setIdentity();
+  pad_right.getWorldTransform().setOrigin(btVector3(-1.0, 0.8, 0.6));  // 1.41 m: inside the 1.5 m bound
+  EXPECT_EQ(observer.checkStep().blow_up, "");
+  pad_right.getWorldTransform().setOrigin(btVector3(-1.2, 0.8, 0.6));  // 1.56 m
+  EXPECT_NE(observer.checkStep().blow_up.find("the robot ran away"), std::string::npos);
 }
 
 // An object beside the table and below its top slid or was pushed off the edge: a failed grasp,
