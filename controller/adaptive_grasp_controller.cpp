@@ -251,8 +251,10 @@ ControlCommand AdaptiveGraspController::update(TimeUs now_us, const SensorInbox&
       if (pad_msg_[k].depth_valid) f += pad_msg_[k].normal_force_estimate_N, ++n;
     }
     diag_.f_measured_N = n > 0 ? f / n : (touching > 0 ? gripper_force_N_ : 0.0);
+    diag_.f_measured_by_motors = n == 0 && touching > 0;
   } else {
     diag_.f_measured_N = gripper_force_N_;
+    diag_.f_measured_by_motors = true;
   }
   const GraspState s = sm_.state();
   if (holdsObject(s)) {

@@ -27,6 +27,7 @@ namespace twin {
 struct ControllerDiagnostics {
   GraspState state = GraspState::kPerceive;
   double f_desired_N = 0, f_limit_N = 0, f_command_N = 0, f_measured_N = 0;
+  bool f_measured_by_motors = false;  ///< f_measured_N is the gripper's reading (in its steps), not the pads' estimate
   double stiffness_N_m = 0, slip_score = 0, payload_N = 0, beta = 0;
   double fusion_energy = 0;              ///< eq. (4) at the current tcp pose
   bool fusion_ready = false;             ///< Phi(s) available (after the fusion latency)

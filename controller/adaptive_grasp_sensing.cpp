@@ -148,8 +148,11 @@ GraspObservations AdaptiveGraspController::observe(TimeUs now_us, const SensorIn
     o.contact_any = pad_contact[0] || pad_contact[1];
     o.contact_both = pad_contact[0] && pad_contact[1];
   } else {
-    // Without pads: the finger motors' effort (the gripper's own joint interface) shows contact.
-    const bool pressing = inbox.joints.gripper_force_N >= 0.8 * config_.contact_force_N && width_m_ < kOpenWidth_m - 0.002;
+    // Without pads: the finger motors' effort (the gripper's status) shows contact: a reading above
+    // zero that, within its half step, reaches 0.8 of the closing force (a 1.2 N close reads 0.92 N).
+    const double f = inbox.joints.gripper_force_N;
+    const bool pressing = f > 0 && f + 0.5 * config_.gripper_force_step_N >= 0.8 * config_.contact_force_N &&
+                          width_m_ < kOpenWidth_m - 0.002;
     o.contact_any = o.contact_both = (s == GraspState::kContact || holdsObject(s)) && pressing;
   }
   if (o.contact_both) contact_seen_ = true;
@@ -176,7 +179,10 @@ GraspObservations AdaptiveGraspController::observe(TimeUs now_us, const SensorIn
   bool settled = false;
   switch (flags_.grip) {
     case MethodFlags::Grip::kTactileLoop:
-      settled = o.contact_both && std::abs(measured - grip_.target()) <= config_.force_settle_tolerance * std::max(grip_.target(), 0.1);
+      // Read by the motors (a dead LED channel), the force is known to half a step only.
+      settled = o.contact_both && std::abs(measured - grip_.target()) <=
+                                      std::max(config_.force_settle_tolerance * std::max(grip_.target(), 0.1),
+                                               diag_.f_measured_by_motors ? 0.5 * config_.gripper_force_step_N : 0.0);
       break;
     case MethodFlags::Grip::kOpenLoopSchedule:
       settled = toSeconds(now_us - sm_.stateEntered_us()) >= config_.open_loop_ramp_s;

@@ -54,6 +54,10 @@ struct ControllerConfig {
   double hold_safety_factor = 2.0;   ///< f_hold = factor m g / (2 mu)
   double min_grip_force_N = 0.5, max_grip_force_N = 40.0;
   double contact_force_N = 0.5;      ///< closing force until both pads touch
+  /// The step of the gripper's force reading (its status byte, sensors/gripper_status.h), which
+  /// the controller knows as part of its hardware: a reading is the force to within half a step, so
+  /// the comparisons with it allow that much (0: an exact reading). Set by the trial, not the YAML.
+  double gripper_force_step_N = 0;
   double close_speed_m_s = 0.02;
   double force_settle_tolerance = 0.1, force_settle_s = 0.1;
   double slip_failure_score = 2.0, slip_failure_s = 0.1;  ///< sustained slip that counts as failure

@@ -119,7 +119,8 @@ SensorTiming loadSensorTiming(const ConfigNode& node, TimeUs step_us, const Sens
   for (const Sensor& s : sensors) {
     const auto sub = node.optionalMap(s.key);
     if (!sub) {
-      const std::string misfit = defaultStepMisfit(s.key, *s.period, s.phase ? *s.phase : 0, step_us);
+      const std::string misfit =
+          defaultStepMisfit(std::string("sensors.timing.") + s.key, *s.period, s.phase ? *s.phase : 0, step_us);
       if (!misfit.empty()) node.fail(s.key, misfit);
       continue;
     }

@@ -143,7 +143,8 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
                                      timing.gripper_latency_us);
   sampleGripper(gripper_status, robot, world.time());
 
-  const ControllerConfig config = closedLoopControllerConfig(sensors.timing, scenario.controller);
+  ControllerConfig config = closedLoopControllerConfig(sensors.timing, scenario.controller);
+  config.gripper_force_step_N = sensors.gripper.force_resolution_N;
   std::unique_ptr<ControlPolicy> controller = makeController(options.method, scene.description(), config);
   GraspTask task;
   task.category = scenario.object.category.empty() ? scenario.object.name : scenario.object.category;
@@ -205,12 +206,14 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
     world.step();
     rig.afterStep(scene, world.time());
     sampleGripper(gripper_status, robot, world.time());
-    if (!sink.nonFinite().empty()) {  // a sensor model's own NaN, before the controller reads it
+    if (outcome.endsTrial(observer.checkStep(), toSeconds(world.time()), sum)) break;  // a blow-up or a fall off the table
+    // Checked after the physics, whose own NaN a 0 ms latency delivers in the same step: a sensor
+    // model's own NaN, before the controller reads it.
+    if (!sink.nonFinite().empty()) {
       sum.sim_failure = true;
       sum.failure_reason = "simulation failure: " + sink.nonFinite();
       break;
     }
-    if (outcome.endsTrial(observer.checkStep(), toSeconds(world.time()), sum)) break;  // a blow-up or a fall off the table
     if (interruptRequested()) {  // Ctrl-C: the caller writes out what the trial has produced so far
       sum.interrupted = true;
       break;

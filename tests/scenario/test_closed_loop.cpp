@@ -6,6 +6,7 @@
 // lifted 10.7 cm with 0.08 mm slip, 0.91 mm / 0.52 deg RMS tracking error and 1.8 N force error.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 
 #include "apps/trial/closed_loop_trial.h"
@@ -31,15 +32,30 @@ TEST_P(ClosedLoop, MethodPerceivesTheBallAndReachesItWithoutSimulationFailure) {
   std::getline(in, row);  // header
   double closest = 1e9;
   bool left_perceive = false;
+  // Without pads the measured squeeze is the gripper's status (sensors/gripper_status.h), never the
+  // simulator's finger force: whole steps of 235 N / 255 (the trace prints 6 digits).
+  const std::string method = GetParam();
+  const bool reads_motors = method == "no_tactile" || method == "impedance" || method == "vision_only";
+  const double step_N = 235.0 / 255;
+  int off_step = 0, pressed = 0;
   while (std::getline(in, row)) {
     std::vector<std::string> f;
     std::stringstream ss(row);
     for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
     left_perceive = left_perceive || f[1] != "perceive";
+    const double measured = std::stod(f[19]);  // f_measured_N
+    if (reads_motors && measured != 0) {
+      ++pressed;
+      off_step += std::abs(measured / step_N - std::round(measured / step_N)) > 1e-4;
+    }
     const double dx = std::stod(f[8]) - s.object.position_xy_m.x(), dy = std::stod(f[9]) - s.object.position_xy_m.y();
     closest = std::min(closest, std::hypot(dx, dy));
   }
   EXPECT_TRUE(left_perceive) << "the controller never perceived the object";
+  if (reads_motors) {
+    EXPECT_GT(pressed, 100) << "the fingers never pressed";
+    EXPECT_EQ(off_step, 0) << "a measured force between the gripper status's steps: the simulator's own?";
+  }
   EXPECT_LT(closest, 0.01) << "the tcp never came within 1 cm of the ball (horizontally)";
   std::cout << GetParam() << ": final state " << r.final_state << ", success " << r.success << ", closest "
             << closest * 1e3 << " mm, pose error " << r.pose_error_mm << " mm / " << r.pose_error_deg
