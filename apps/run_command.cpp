@@ -95,7 +95,7 @@ int run(RunOptions o) {
 #ifdef TWIN_HAVE_SENSORS
     // What the sensors delivered before the failure stays, the CSVs under their .partial names; a
     // dump that received nothing removes its files as it goes (episode_dump.h).
-    if (dump && !dump->receivedNothing())
+    if (dump && !dump->finished() && !dump->receivedNothing())
       message += "; the sensors' data delivered until then are in " + o.dump_dir + " (its CSVs as *.csv.partial)";
     dump.reset();
 #endif

@@ -51,6 +51,8 @@ class EpisodeDump : public MessageSink {
   int wrenchSamples() const { return wrench_samples_; }
   int tactileFrames() const { return tactile_frames_[0] + tactile_frames_[1]; }
   bool receivedNothing() const { return wrench_samples_ == 0 && camera_frames_ == 0 && tactileFrames() == 0; }
+  /// finish() was called: the CSVs have their names (or its error was thrown).
+  bool finished() const { return finished_; }
 
  private:
   void openCsvs();
