@@ -7,12 +7,12 @@
 #include <filesystem>
 #include <limits>
 
+#include "apps/trial/inbox_sink.h"
 #include "controller/adaptive_grasp_controller.h"
 #include "controller/controller_factory.h"
 #include "core/control_interface.h"
 #include "core/error.h"
 #include "core/interrupt.h"
-#include "core/message_checks.h"
 #include "sensors/delay_line.h"
 #include "sensors/rig/sensor_rig.h"
 #include "sensors/rig/sensor_rig_config.h"
@@ -30,42 +30,6 @@ std::string formatSeconds(double s) {
   std::snprintf(buf, sizeof buf, "%g", s);
   return buf;
 }
-
-/// Collects delivered messages for the controller's next update (and forwards them to a dump).
-class InboxSink : public MessageSink {
- public:
-  explicit InboxSink(MessageSink* forward) : forward_(forward) {}
-  void onWrench(const WrenchMsg& m, TimeUs d) override {
-    noteNonFinite("the wrist F/T", nonFiniteField(m), d);
-    inbox.wrenches.push_back(m);
-    if (forward_) forward_->onWrench(m, d);
-  }
-  void onTactile(const TactileMsg& m, TimeUs d) override {
-    noteNonFinite(m.finger == 0 ? "the left pad" : "the right pad", nonFiniteField(m), d);
-    inbox.tactile.push_back(m);
-    if (forward_) forward_->onTactile(m, d);
-  }
-  void onCameraFrame(const CameraFrameMsg& m, TimeUs d) override {
-    inbox.frames.push_back(m);
-    if (forward_) forward_->onCameraFrame(m, d);
-  }
-  void clear() {
-    inbox.wrenches.clear();
-    inbox.tactile.clear();
-    inbox.frames.clear();
-  }
-  SensorInbox inbox;
-  /// The first message delivered with a value that is not finite, said ("" while none was).
-  const std::string& nonFinite() const { return non_finite_; }
-
- private:
-  void noteNonFinite(const char* sensor, const std::string& field, TimeUs delivered_us) {
-    if (field.empty() || !non_finite_.empty()) return;
-    non_finite_ = std::string(sensor) + " delivered a non-finite " + field + " at t = " + formatSeconds(toSeconds(delivered_us)) + " s";
-  }
-  MessageSink* forward_;
-  std::string non_finite_;
-};
 
 /// A conventional UR home, elbow up and tool down, chosen without knowing where the object is.
 Vector6d homeConfiguration() {
