@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.h"
 #include "sim/soft_body.h"
 
 namespace twin {
@@ -169,9 +170,9 @@ std::string GroundTruthObserver::blowUpReason(bool fell_off_table) const {
     if (!finite) return "non-finite pad pose (the robot's state went NaN)";
     // A robot can run away and stay finite: its chain then flies apart. The UR5e reaches 0.85 m
     // and the gripper adds 0.2 m; a pad 1.5 m from the base (the world's origin) is no arm's.
-    const btVector3& o = X.getOrigin();
-    if (std::sqrt(o.x() * o.x() + o.y() * o.y() + o.z() * o.z()) > kArmReachLimit_m)
-      return "a pad 1.5 m or more from the robot's base, beyond any reach (the robot ran away)";
+    if (X.getOrigin().length() > kArmReachLimit_m)
+      return "a pad more than " + numberForMessage(kArmReachLimit_m) +
+             " m from the robot's base, beyond any reach (the robot ran away)";
   }
   return "";
 }

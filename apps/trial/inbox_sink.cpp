@@ -1,7 +1,6 @@
 #include "apps/trial/inbox_sink.h"
 
-#include <cstdio>
-
+#include "core/error.h"
 #include "core/message_checks.h"
 
 namespace twin {
@@ -31,9 +30,8 @@ void InboxSink::clear() {
 
 void InboxSink::noteNonFinite(const char* sensor, const std::string& field, TimeUs delivered_us) {
   if (field.empty() || !non_finite_.empty()) return;
-  char t[32];
-  std::snprintf(t, sizeof t, "%g", toSeconds(delivered_us));
-  non_finite_ = std::string(sensor) + " delivered a non-finite " + field + " at t = " + t + " s";
+  non_finite_ = std::string(sensor) + " delivered a non-finite " + field + " at t = " +
+                numberForMessage(toSeconds(delivered_us)) + " s";
 }
 
 }  // namespace twin
