@@ -1,7 +1,9 @@
 #include "core/config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <optional>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -12,18 +14,59 @@
 namespace twin {
 namespace {
 
+// yaml-cpp tags a plain scalar "?", a quoted one "!", one with an explicit tag (!!str 80) by that
+// tag; a node made in code has none.
+bool untagged(const YAML::Node& n) { return n.Tag() == "?" || n.Tag().empty(); }
+
 std::string describe(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";
   // A file that is not YAML at all (a CSV given as a model) parses as one long scalar.
-  if (n.IsScalar()) return n.Tag() == "!" ? "the quoted text " + textForMessage(n.Scalar()) : textForMessage(n.Scalar());
+  if (n.IsScalar()) {
+    if (n.Tag() == "!") return "the quoted text " + textForMessage(n.Scalar());
+    if (!untagged(n)) return textForMessage(n.Scalar()) + " tagged " + n.Tag();
+    return textForMessage(n.Scalar());
+  }
   if (n.IsSequence()) return "a list";
   return "a map";
 }
 
-// A quoted scalar ("3", 'true') is text in YAML, though yaml-cpp would convert it: a number or a
-// flag written as text is more likely a mistake than meant, so it is not taken as one. yaml-cpp
-// tags a quoted scalar "!" and a plain one "?".
-bool plainScalar(const YAML::Node& n) { return n.IsScalar() && n.Tag() != "!"; }
+// A quoted scalar ("3", 'true') or one tagged as text (!!str 3) is text in YAML, though yaml-cpp
+// would convert it: a number or a flag written as text is more likely a mistake than meant, so it
+// is not taken as one. Nor is one under any other tag, whose meaning this reader does not know.
+bool plainScalar(const YAML::Node& n) { return n.IsScalar() && untagged(n); }
+
+// A whole number as written in decimal: an integer (010 is ten, as in YAML 1.2, not yaml-cpp's
+// octal eight; 0x10 and 0o10 are not decimal) or a number that is whole as written (1e5, 66000.0,
+// 3.2e2: the digits the exponent leaves after the point are zeros; 1.0000000000000001 is not,
+// though it is 1 as a double), within 2^53, where a double holds each one exactly.
+std::optional<long long> wholeAsWritten(const std::string& text) {
+  static const std::regex literal(R"(([+-]?)([0-9]*)(?:\.([0-9]*))?(?:[eE]([+-]?[0-9]+))?)");
+  std::smatch m;
+  if (!std::regex_match(text, m, literal) || (m[2].length() == 0 && m[3].length() == 0)) return std::nullopt;
+  std::string digits = m[2].str() + m[3].str();
+  digits.erase(0, std::min(digits.find_first_not_of('0'), digits.size()));
+  if (digits.empty()) return 0;  // zero, whatever its exponent
+  // The exponent as written, capped far beyond where any non-zero digits could still be whole and
+  // below 2^53 (a longer one only fails the tests below sooner).
+  const std::string e = m[4].str();
+  long long exponent = 0;
+  if (!e.empty()) exponent = e.size() > 6 ? (e[0] == '-' ? -1'000'000 : 1'000'000) : std::stoll(e);
+  const long long shift = exponent - static_cast<long long>(m[3].length());  // value = digits x 10^shift
+  if (shift < 0) {
+    if (-shift > static_cast<long long>(digits.size())) return std::nullopt;  // below 1, not 0
+    const std::size_t keep = digits.size() - static_cast<std::size_t>(-shift);
+    if (digits.find_first_not_of('0', keep) != std::string::npos) return std::nullopt;  // a fraction
+    digits.resize(keep);
+  } else {
+    if (static_cast<long long>(digits.size()) + shift > 16) return std::nullopt;  // beyond 2^53
+    digits.append(static_cast<std::size_t>(shift), '0');
+  }
+  if (digits.size() > 16) return std::nullopt;
+  constexpr long long kExactDouble = 9'007'199'254'740'992LL;  // 2^53
+  const long long value = std::stoll(digits);
+  if (value > kExactDouble) return std::nullopt;
+  return m[1].str() == "-" ? -value : value;
+}
 
 std::string rangeText(double lo, double hi) {
   std::ostringstream s;
@@ -61,6 +104,13 @@ ConfigNode::ConfigNode(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
   if (!node_.IsMap() && !(node_.IsNull() && path_.empty()))
     throw InputError(file_, path_, "expected a map of settings, found " + describe(node_));
+  // A key written as a list or a map ([a, b]: 1, or "? [a]") names no setting; every reader of a
+  // map's keys takes them as names.
+  if (node_.IsMap())
+    for (const auto& kv : node_)
+      if (!kv.first.IsScalar())
+        throw InputError(file_, path_, "expected each key to be a name, found " + describe(kv.first) + " as a key (line " +
+                                           std::to_string(kv.first.Mark().line + 1) + ")");
 }
 
 void ConfigNode::fail(const std::string& key, const std::string& problem) const {
@@ -144,22 +194,11 @@ double ConfigNode::numberIn(const std::string& key, double fallback, double lo, 
 long long ConfigNode::integer(const std::string& key, long long fallback, long long lo, long long hi) const {
   if (!has(key)) return fallback;
   const YAML::Node n = node_[key];
-  long long v = 0;
-  double d = 0;
-  // A whole number written as a number (1e5, 66000.0) is that whole number: YAML calls it a float,
-  // a user does not. Only as written, with no fraction digit other than 0 (1.0000000000000001 is
-  // 1 as a double, and not a whole number), and within 2^53, where a double holds each one exactly.
-  constexpr double kExactDouble = 9007199254740992.0;
-  static const std::regex whole_as_number(R"([+-]?[0-9]+(\.0*)?([eE]\+?[0-9]+)?)");
-  if (!plainScalar(n)) fail(key, "expected an integer, found " + describe(n));
-  if (!YAML::convert<long long>::decode(n, v)) {
-    if (!std::regex_match(n.Scalar(), whole_as_number) || !YAML::convert<double>::decode(n, d) ||
-        !(std::abs(d) <= kExactDouble) || d != std::floor(d))
-      fail(key, "expected an integer, found " + describe(n));
-    v = static_cast<long long>(d);
-  }
-  if (v < lo || v > hi) fail(key, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " + std::to_string(v));
-  return v;
+  const std::optional<long long> v = plainScalar(n) ? wholeAsWritten(n.Scalar()) : std::nullopt;
+  if (!v) fail(key, "expected an integer (decimal digits, or a whole number such as 1e5), found " + describe(n));
+  if (*v < lo || *v > hi)
+    fail(key, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " + std::to_string(*v));
+  return *v;
 }
 
 bool ConfigNode::boolean(const std::string& key, bool fallback) const {
@@ -211,6 +250,17 @@ std::vector<double> ConfigNode::vector(const std::string& key, std::size_t lengt
 
 std::vector<double> ConfigNode::vector(const std::string& key, std::size_t length, std::vector<double> fallback) const {
   return has(key) ? vector(key, length) : fallback;
+}
+
+std::vector<double> ConfigNode::vectorIn(const std::string& key, std::size_t length, std::vector<double> fallback,
+                                         double lo, double hi) const {
+  if (!has(key)) return fallback;
+  const std::vector<double> v = vector(key, length);
+  for (std::size_t i = 0; i < length; ++i)
+    if (!(v[i] >= lo && v[i] <= hi))
+      fail(key, "element " + std::to_string(i) + ": expected a number in " + rangeText(lo, hi) + ", found " +
+                    node_[key][i].Scalar());  // as written
+  return v;
 }
 
 void ConfigNode::allowOnly(std::initializer_list<const char*> allowed) const {

@@ -48,6 +48,9 @@ class ConfigNode {
   /// A fixed-length list of numbers, e.g. a position [x, y, z].
   std::vector<double> vector(const std::string& key, std::size_t length) const;
   std::vector<double> vector(const std::string& key, std::size_t length, std::vector<double> fallback) const;
+  /// A fixed-length list of numbers each in [lo, hi]; the error names the element and its value.
+  std::vector<double> vectorIn(const std::string& key, std::size_t length, std::vector<double> fallback, double lo,
+                               double hi) const;
 
   /// Rejects any key not in `allowed`, listing the allowed ones.
   void allowOnly(std::initializer_list<const char*> allowed) const;

@@ -10,9 +10,13 @@
 namespace twin::sensors {
 namespace {
 
-int wholeNumber(const ConfigNode& node, const std::string& key, double v, int lo, int hi) {
-  if (v != std::floor(v) || v < lo || v > hi)
-    node.fail(key, "expected whole numbers in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+// Element `i` of the list `key`, read as the number v, as a whole number in [lo, hi].
+int wholeNumber(const ConfigNode& node, const std::string& key, std::size_t i, double v, int lo, int hi) {
+  if (v != std::floor(v) || v < lo || v > hi) {
+    std::ostringstream s;
+    s << "element " << i << ": expected a whole number in [" << lo << ", " << hi << "], found " << std::setprecision(17) << v;
+    node.fail(key, s.str());
+  }
   return static_cast<int>(v);
 }
 
@@ -34,8 +38,8 @@ CameraSettings loadCameraSettings(const ConfigNode& node) {
   if (preset == "d435i_848x480") width = 848;
   if (node.has("resolution")) {
     const auto r = node.vector("resolution", 2);
-    width = wholeNumber(node, "resolution", r[0], 16, 4096);
-    height = wholeNumber(node, "resolution", r[1], 16, 4096);
+    width = wholeNumber(node, "resolution", 0, r[0], 16, 4096);
+    height = wholeNumber(node, "resolution", 1, r[1], 16, 4096);
   }
   const double hfov = node.numberIn("hfov_deg", 87.0, 10.0, 150.0);
   s.intrinsics = d435iIntrinsics(width, height, hfov);

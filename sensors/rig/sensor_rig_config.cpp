@@ -49,9 +49,7 @@ sensors::Light loadLight(const ConfigNode& n) {
     l.vector_W = Eigen::Vector3d(d[0], d[1], d[2]);
     if (l.vector_W.norm() < 1e-9) n.fail("direction", "must be a non-zero vector");
   }
-  const auto c = n.vector("colour", 3, {1, 1, 1});
-  for (double v : c)
-    if (!(v >= 0 && v <= 1)) n.fail("colour", "expected three numbers in [0, 1] (linear RGB)");
+  const auto c = n.vectorIn("colour", 3, {1, 1, 1}, 0, 1);  // linear RGB
   l.colour = Eigen::Vector3f(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
   l.intensity = static_cast<float>(n.numberIn("intensity", 1.0, 0.0, 100.0));
   return l;
@@ -101,9 +99,7 @@ SensorRigSettings loadSensorRigSettings(const ConfigNode& n, TimeUs step_us) {
     a->allowOnly({"albedo", "specular"});
     SceneRender::Appearance& look = s.object_appearance;
     const Eigen::Vector3d fallback = look.albedo.cast<double>();
-    const std::vector<double> c = a->vector("albedo", 3, {fallback.x(), fallback.y(), fallback.z()});
-    for (double v : c)
-      if (!(v >= 0 && v <= 1)) a->fail("albedo", "expected three numbers in [0, 1] (linear RGB)");
+    const std::vector<double> c = a->vectorIn("albedo", 3, {fallback.x(), fallback.y(), fallback.z()}, 0, 1);  // linear RGB
     look.albedo = Eigen::Vector3f(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
     look.specular = static_cast<float>(a->numberIn("specular", look.specular, 0.0, 1.0));
   }

@@ -240,7 +240,7 @@ rgb: {light_scale: 0.4, illuminant_K: 4000}
   expectError("preset: d435i_1280x720", "d435i_640x480");
   expectError("position_m: [0, 0, 1]", "look_at_m");
   expectError("up: [0, 1, 0]", "give those too");  // it would be ignored on the default pose
-  expectError("resolution: [640.5, 480]", "whole numbers");
+  expectError("resolution: [640.5, 480]", "element 0: expected a whole number in [16, 4096], found 640.5");
   // Only the low threshold given, above the default high one: the message blames the key written.
   expectError("depth: {dark_return_lo: 0.1}", "field 'depth.dark_return_lo'");
   expectError("depth: {dark_return_lo: 0.1}", "dark_return_hi (0.08, the default) must exceed dark_return_lo (0.1)");

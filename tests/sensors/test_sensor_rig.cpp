@@ -391,7 +391,8 @@ TEST(SensorRig, ScenarioSensorSectionIsValidatedWithFieldNames) {
             std::string::npos);
   EXPECT_EQ(bad("sensors:\n  tactile: {grid: {width_px: 326, height_px: 398}}\n"), "");  // 20.67 x 25.23 mm
   EXPECT_NE(bad("sensors:\n  object_appearance: {specular: 1.5}\n").find("sensors.object_appearance.specular"), std::string::npos);
-  EXPECT_NE(bad("sensors:\n  object_appearance: {albedo: [1, 2, 0]}\n").find("[0, 1] (linear RGB)"), std::string::npos);
+  EXPECT_NE(bad("sensors:\n  object_appearance: {albedo: [1, 2, 0]}\n").find("albedo': element 1: expected a number in [0, 1], found 2"),
+            std::string::npos);
   EXPECT_NE(bad("sensors:\n  object_appearance: {gloss: 1}\n").find("unknown key"), std::string::npos);
 }
 

@@ -104,6 +104,88 @@ TEST(Config, FlagsAreTrueOrFalseAndWholeNumbersMayBeWrittenAsNumbers) {
   }
 }
 
+// Integers are read in decimal, as YAML 1.2 reads them: a leading zero is not octal (yaml-cpp read
+// 020 as 16, which then passed a range that 20 fails), and 0x or 0o forms are refused. A number
+// whole as written in any form (3.2e2, 1.5e3) is that whole number.
+TEST(Config, IntegersAreDecimalAndWholeNumbersMayHaveFractionDigitsTheExponentTakes) {
+  auto c = ConfigNode::loadString("a: 020\nb: 01750\nc: 017\nd: 3.2e2\ne: 1.5e3\nf: 0x10\ng: 0o10\nh: 1.25e1\n"
+                                  "i: 0e999\nj: 12.50e1\nk: 9007199254740992\nl: 9007199254740993\nm: 1e17\n"
+                                  "n: 123456789e-4\no: -0012\np: 5.\nq: .5e1\n",
+                                  "i.yaml");
+  EXPECT_EQ(c.integer("a", 0, 0, 100), 20);
+  EXPECT_EQ(c.integer("b", 0, 0, 10'000), 1750);
+  EXPECT_EQ(c.integer("c", 0, 0, 100), 17);
+  EXPECT_EQ(c.integer("d", 0, 0, 1000), 320);
+  EXPECT_EQ(c.integer("e", 0, 0, 10'000), 1500);
+  EXPECT_EQ(c.integer("i", 7, 0, 10), 0);
+  EXPECT_EQ(c.integer("j", 0, 0, 1000), 125);
+  EXPECT_EQ(c.integer("k", 0, 0, 1LL << 62), 9'007'199'254'740'992LL);
+  EXPECT_EQ(c.integer("o", 0, -100, 100), -12);
+  EXPECT_EQ(c.integer("p", 0, 0, 100), 5);
+  EXPECT_EQ(c.integer("q", 0, 0, 100), 5);
+  for (const char* key : {"f", "g", "h", "l", "m", "n"}) {
+    try {
+      c.integer(key, 0, -1, 1LL << 62);
+      ADD_FAILURE() << key << " was taken as an integer";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("i.yaml: field '" + std::string(key) + "': expected an integer"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  // 020 is twenty, outside [0, 16] (as sixteen it had passed).
+  EXPECT_THROW(c.integer("a", 0, 0, 16), InputError);
+}
+
+// A value under an explicit tag is not taken as a number or a flag: !!str 80 is text.
+TEST(Config, TaggedValuesAreNotNumbersOrFlags) {
+  auto c = ConfigNode::loadString("a: !!str 80\nb: !!str true\nc: !weird 3\nd: [1, !!str 2]\n", "t.yaml");
+  const auto message = [&](auto read) -> std::string {
+    try {
+      read();
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(message([&] { c.number("a"); }).find("found '80' tagged tag:yaml.org,2002:str"), std::string::npos)
+      << message([&] { c.number("a"); });
+  EXPECT_NE(message([&] { c.boolean("b", false); }).find("t.yaml: field 'b': expected true or false"), std::string::npos);
+  EXPECT_NE(message([&] { c.integer("c", 0, 0, 10); }).find("t.yaml: field 'c': expected an integer"), std::string::npos);
+  EXPECT_NE(message([&] { c.vector("d", 2); }).find("t.yaml: field 'd': element 1"), std::string::npos);
+}
+
+// A key that is a list or a map names no setting: an input error naming the map and the line, not
+// a yaml-cpp conversion error (which left as an internal error, exit 4).
+TEST(Config, AKeyThatIsAListOrAMapIsAnInputError) {
+  for (const char* text : {"camera: {[a, b]: 1}\n", "camera:\n  ? {a: 1}\n  : 2\n"}) {
+    try {
+      const auto root = ConfigNode::loadString(text, "k.yaml");
+      root.map("camera");
+      ADD_FAILURE() << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("k.yaml: field 'camera': expected each key to be a name, found a "),
+                std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("(line "), std::string::npos) << e.what();
+    }
+  }
+}
+
+// A list of numbers in a range says which element is out of it, and its value as written.
+TEST(Config, AListOutOfRangeNamesTheElementAndItsValue) {
+  auto c = ConfigNode::loadString("colour: [0.5, 1.5, 0]\n", "l.yaml");
+  try {
+    c.vectorIn("colour", 3, {1, 1, 1}, 0, 1);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("l.yaml: field 'colour': element 1: expected a number in [0, 1], found 1.5"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(c.vectorIn("absent", 2, {0.25, 0.5}, 0, 1), (std::vector<double>{0.25, 0.5}));
+}
+
 TEST(Config, MissingFileAndSyntaxErrorNameTheFile) {
   EXPECT_THROW(ConfigNode::loadFile("/nonexistent/x.yaml"), InputError);
   try {
