@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "controller/motor_force_reading.h"
+
 namespace twin {
 
 void AdaptiveGraspController::handleFrame(const CameraFrameMsg& frame) {
@@ -150,9 +152,9 @@ GraspObservations AdaptiveGraspController::observe(TimeUs now_us, const SensorIn
   } else {
     // Without pads: the finger motors' effort (the gripper's status) shows contact: a reading above
     // zero that, within its half step, reaches 0.8 of the closing force (a 1.2 N close reads 0.92 N).
-    const double f = inbox.joints.gripper_force_N;
-    const bool pressing = f > 0 && f + 0.5 * config_.gripper_force_step_N >= 0.8 * config_.contact_force_N &&
-                          width_m_ < kOpenWidth_m - 0.002;
+    const bool pressing =
+        mayReachForce(inbox.joints.gripper_force_N, 0.5 * config_.gripper_force_step_N, 0.8 * config_.contact_force_N) &&
+        width_m_ < kOpenWidth_m - 0.002;
     o.contact_any = o.contact_both = (s == GraspState::kContact || holdsObject(s)) && pressing;
   }
   if (o.contact_both) contact_seen_ = true;
@@ -175,24 +177,24 @@ GraspObservations AdaptiveGraspController::observe(TimeUs now_us, const SensorIn
     slip_since_us_ = -1;
   }
   // Force settled at f_d.
+  // Read by the motors (no pads, or a dead LED channel), the force is known to half a step only.
   const double measured = diag_.f_measured_N;
+  const double half_step = diag_.f_measured_by_motors ? 0.5 * config_.gripper_force_step_N : 0.0;
   bool settled = false;
   switch (flags_.grip) {
     case MethodFlags::Grip::kTactileLoop:
-      // Read by the motors (a dead LED channel), the force is known to half a step only.
-      settled = o.contact_both && std::abs(measured - grip_.target()) <=
-                                      std::max(config_.force_settle_tolerance * std::max(grip_.target(), 0.1),
-                                               diag_.f_measured_by_motors ? 0.5 * config_.gripper_force_step_N : 0.0);
+      settled = o.contact_both && mayBeNearForce(measured, half_step, grip_.target(),
+                                                 config_.force_settle_tolerance * std::max(grip_.target(), 0.1));
       break;
     case MethodFlags::Grip::kOpenLoopSchedule:
       settled = toSeconds(now_us - sm_.stateEntered_us()) >= config_.open_loop_ramp_s;
       break;
     case MethodFlags::Grip::kConstantForce:
-      settled = measured >= 0.9 * config_.classical_grip_force_N;
+      settled = mayReachForce(measured, half_step, 0.9 * config_.classical_grip_force_N);
       break;
     case MethodFlags::Grip::kVisionWidth:
       settled = width_m_ <= std::max(0.0, object_.size_m.y() - config_.vision_squeeze_m) + 0.0005 ||
-                measured >= 0.9 * config_.vision_grip_force_N;
+                mayReachForce(measured, half_step, 0.9 * config_.vision_grip_force_N);
       break;
   }
   if (s == GraspState::kLoad && settled) {

@@ -1,5 +1,6 @@
 #include "sensors/gripper_status.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace twin {
@@ -11,14 +12,18 @@ GripperStatusSensor::GripperStatusSensor(const GripperStatusSettings& settings, 
 }
 
 double GripperStatusSensor::quantise(double value, double resolution) {
-  return resolution > 0 ? std::round(value / resolution) * resolution : value;
+  // An unsigned byte: nothing below 0 (a motor pushing the fingers open reads no squeeze, and never
+  // -0), nothing above 255 steps.
+  if (resolution <= 0) return std::max(0.0, value);
+  return std::min(255.0, std::max(0.0, std::round(value / resolution))) * resolution;  // max(+0, -0) is +0
 }
 
 void GripperStatusSensor::afterStep(TimeUs now_us, double width_m, double force_N) {
   if (sampler_.isDue(now_us)) {
     GripperStatus s;
     s.capture_us = now_us;
-    s.width_m = quantise(width_m, settings_.width_resolution_m);
+    // Fully open reads the stroke, also where a resolution that does not divide it rounds past it.
+    s.width_m = std::min(quantise(width_m, settings_.width_resolution_m), kGripperStroke_m);
     s.force_N = quantise(force_N, settings_.force_resolution_N);
     line_.push(s, now_us);
   }

@@ -17,16 +17,19 @@
 
 namespace twin {
 
+/// The 2F-85's stroke: the opening between the pad faces when fully open.
+constexpr double kGripperStroke_m = 0.085;
+
 struct GripperStatusSettings {
-  double width_resolution_m = 0.085 / 255;       ///< POSITION byte over the 85 mm stroke; 0: exact
-  double force_resolution_N = 235.0 / 255;       ///< CURRENT byte over the 235 N range; 0: exact
+  double width_resolution_m = kGripperStroke_m / 255;  ///< POSITION byte over the 85 mm stroke; 0: exact
+  double force_resolution_N = 235.0 / 255;             ///< CURRENT byte over the 235 N range; 0: exact
 };
 
 /// What the controller sees of the gripper.
 struct GripperStatus {
   TimeUs capture_us = 0;
-  double width_m = 0.085;  ///< between the pad faces; open until the first status arrives
-  double force_N = 0;      ///< squeeze force per finger, from the motor effort
+  double width_m = kGripperStroke_m;  ///< between the pad faces, in [0, stroke]; open until the first status arrives
+  double force_N = 0;                 ///< squeeze force per finger, from the motor effort; >= 0
 };
 
 class GripperStatusSensor {

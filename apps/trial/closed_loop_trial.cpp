@@ -6,10 +6,13 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <sstream>
+#include <utility>
 
 #include "apps/trial/inbox_sink.h"
 #include "controller/adaptive_grasp_controller.h"
 #include "controller/controller_factory.h"
+#include "controller/grasp_methods.h"
 #include "core/control_interface.h"
 #include "core/error.h"
 #include "core/interrupt.h"
@@ -54,7 +57,7 @@ JointStateMsg readJoints(const RobotMultibody& robot, const Vector6d& tau, TimeU
 void sampleGripper(GripperStatusSensor& status, const RobotMultibody& robot, TimeUs now_us) {
   const Eigen::Vector2d f = robot.fingerPositions(), force = robot.fingerForces();
   // docs/robot.md: 85 mm open, each finger closes 42.5 mm; the squeeze is the fingers' mean.
-  status.afterStep(now_us, 0.085 - f.sum(), 0.5 * (force[0] + force[1]));
+  status.afterStep(now_us, kGripperStroke_m - f.sum(), 0.5 * (force[0] + force[1]));
 }
 
 /// "from->to: reason", with commas replaced so the text stays one CSV cell.
@@ -75,9 +78,17 @@ ControllerConfig closedLoopControllerConfig(const SensorTiming& timing, const st
       section->fail("fusion_latency_ms", "in a scenario the fusion latency is sensors.timing.fusion.latency_ms");
     config = loadControllerConfig(*section);
     // Files named in the section are found beside the scenario, as its other paths are.
+    // Checked here, before a run makes its folders: a file that is not there is named by its field.
     const std::filesystem::path folder = std::filesystem::path(section->file()).parent_path();
-    for (std::string* path : {&config.catalog_path, &config.annotation_path})
-      if (!path->empty() && std::filesystem::path(*path).is_relative()) *path = (folder / *path).string();
+    for (const auto& [path, key] : {std::pair{&config.catalog_path, "catalog"}, std::pair{&config.annotation_path, "annotations"}}) {
+      if (path->empty()) continue;
+      const std::string written = *path;
+      if (std::filesystem::path(*path).is_relative()) *path = (folder / *path).string();
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(*path, ec))
+        section->fail(key, "expected a file, found no file at " + textForMessage(written) +
+                               (written == *path ? std::string() : " (relative to the scenario's folder: " + *path + ")"));
+    }
   }
   // The scenario's controller timing (sensors.timing.controller and .fusion) is the controller's.
   config.control_period_us = timing.controller_period_us;
@@ -86,6 +97,23 @@ ControllerConfig closedLoopControllerConfig(const SensorTiming& timing, const st
   // reader: controller/ cannot include sim/, whose catalog types share names with its labels).
   if (config.catalog_path.empty()) config.catalog_path = std::string(TWIN_ASSETS_DIR) + "/objects/catalog.yaml";
   return config;
+}
+
+void checkForcesReadable(const ControllerConfig& config, const std::string& method, double force_step_N,
+                         const std::string& scenario_file) {
+  const MethodFlags flags = methodFlags(method);
+  const double half_step = 0.5 * force_step_N;
+  const auto check = [&](const char* field, double force_N, const char* what) {
+    if (force_N >= half_step) return;
+    std::ostringstream s;
+    s << "the method '" << method << "' " << what << " in the gripper's force reading, which is in steps of "
+      << force_step_N << " N (sensors.gripper.force_resolution_N) and reads 0 below half a step; expected at least "
+      << half_step << " N, found " << force_N;
+    throw InputError(scenario_file, std::string("controller.") + field, s.str());
+  };
+  if (!flags.use_gelsight) check("contact_force_N", config.contact_force_N, "sees contact only as a squeeze");
+  if (flags.grip == MethodFlags::Grip::kConstantForce)
+    check("classical_grip_force_N", config.classical_grip_force_N, "waits for its constant squeeze");
 }
 
 EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOptions& options, std::ostream& trace,
@@ -109,6 +137,7 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
 
   ControllerConfig config = closedLoopControllerConfig(sensors.timing, scenario.controller);
   config.gripper_force_step_N = sensors.gripper.force_resolution_N;
+  checkForcesReadable(config, options.method, config.gripper_force_step_N, scenario.source_file);
   std::unique_ptr<ControlPolicy> controller = makeController(options.method, scene.description(), config);
   GraspTask task;
   task.category = scenario.object.category.empty() ? scenario.object.name : scenario.object.category;

@@ -34,6 +34,14 @@ struct ClosedLoopOptions {
 ControllerConfig closedLoopControllerConfig(const SensorTiming& timing,
                                             const std::optional<ConfigNode>& section = std::nullopt);
 
+/// InputError (naming `scenario_file` and the controller's field) when `method` waits for a squeeze
+/// that the gripper's status (steps of `force_step_N`, rounded) can never show: a method without
+/// pads detects contact by a non-zero reading, which a closing force (controller.contact_force_N)
+/// under half a step never gives; the impedance baseline waits for its constant force
+/// (controller.classical_grip_force_N) the same way. Without this, such a trial only times out.
+void checkForcesReadable(const ControllerConfig& config, const std::string& method, double force_step_N,
+                         const std::string& scenario_file);
+
 /// Runs the scenario's object and sensors with the chosen controller. The summary adds the
 /// method, pose_error_mm / pose_error_deg (RMS tcp tracking error against the controller's
 /// reference from load to place), velocity_error_mm_s (RMS tcp speed error, same window) and force_error_N (mean |pad force - f_d| in the hold);

@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "apps/trial/closed_loop_trial.h"
+#include "core/config_overrides.h"
+#include "core/error.h"
 #include "sim/scenario.h"
 
 using namespace twin;
@@ -76,3 +78,40 @@ TEST_P(ClosedLoop, MethodPerceivesTheBallAndReachesItWithoutSimulationFailure) {
 
 INSTANTIATE_TEST_SUITE_P(AllMethods, ClosedLoop,
                          ::testing::Values("full", "no_tactile", "no_semantic", "impedance", "vision_only"));
+
+// The impedance baseline waits for 0.9 of its constant force in the gripper's reading, in steps of
+// 0.92 N: 1.3 N reads 0.92 N, under 1.17 N, and until 2026-12-26 its load timed out after 3 s
+// (reading without the half step the reading stands for, controller/motor_force_reading.h).
+TEST(ClosedLoopGripperReading, AConstantForceBetweenStepsIsReachedByTheImpedanceBaseline) {
+  const Scenario s = loadScenario(std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml",
+                                  {parseConfigOverride("controller.classical_grip_force_N=1.3", "--set")}, "--set");
+  ClosedLoopOptions o;
+  o.method = "impedance";
+  o.max_duration_s = 10.5;
+  std::ostringstream trace;
+  const EpisodeSummary r = runClosedLoopEpisode(s, o, trace);
+  EXPECT_FALSE(r.sim_failure) << r.failure_reason;
+  EXPECT_NE(trace.str().find("load->lift: grip force at f_d"), std::string::npos) << "load did not settle";
+  EXPECT_EQ(trace.str().find("load->lift: timeout"), std::string::npos);
+}
+
+// A method without pads sees contact only as a non-zero reading: a closing force under half a step
+// never gives one, and the trial would only time out. It is an input error naming the field.
+TEST(ClosedLoopGripperReading, AForceTheReadingCannotShowIsAnInputError) {
+  ControllerConfig c;
+  const auto message = [&](const char* method, double step_N) -> std::string {
+    try {
+      checkForcesReadable(c, method, step_N, "s.yaml");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(message("no_tactile", 235.0 / 255), "");  // 0.5 N closes against a 0.46 N half step
+  EXPECT_NE(message("no_tactile", 1.2).find("s.yaml: field 'controller.contact_force_N'"), std::string::npos);
+  EXPECT_NE(message("vision_only", 1.2).find("expected at least 0.6 N, found 0.5"), std::string::npos);
+  EXPECT_EQ(message("full", 1.2), "") << "the full method sees contact in its pads";
+  c.classical_grip_force_N = 0.3;
+  EXPECT_NE(message("impedance", 235.0 / 255).find("field 'controller.classical_grip_force_N'"), std::string::npos);
+  EXPECT_EQ(message("no_tactile", 235.0 / 255), "") << "only the impedance baseline waits for it";
+}

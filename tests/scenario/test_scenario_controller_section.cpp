@@ -4,6 +4,8 @@
 // (sensors.timing.fusion.latency_ms), not two.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "apps/trial/closed_loop_trial.h"
@@ -50,11 +52,31 @@ TEST(ScenarioControllerSection, ValuesReachTheControllerConfig) {
   EXPECT_EQ(d.catalog_path, e.catalog_path);
 }
 
+// ... and a file that is not there is an error naming its field, before a run makes any folder
+// (until 2026-12-26 it was found missing when the controller started, its message naming neither).
 TEST(ScenarioControllerSection, RelativeFilesAreFoundBesideTheScenario) {
-  const Scenario s = scenarioWith("controller:\n  catalog: my_catalog.yaml\n  annotations: /abs/notes.yaml\n");
-  const ControllerConfig c = closedLoopControllerConfig(SensorTiming{}, s.controller);
-  EXPECT_EQ(c.catalog_path, "/data/trials/my_catalog.yaml");
-  EXPECT_EQ(c.annotation_path, "/abs/notes.yaml");
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "twin_controller_files";
+  std::filesystem::create_directories(dir / "trials");
+  std::ofstream(dir / "trials" / "my_catalog.yaml") << "categories: []\n";
+  std::ofstream(dir / "notes.yaml") << "{}\n";
+  const std::string notes = (dir / "notes.yaml").string();
+  const auto scenario = [&](const std::string& yaml) {
+    return parseScenario(ConfigNode::loadString("name: c\n" + yaml, (dir / "trials" / "scn.yaml").string()));
+  };
+  const ControllerConfig c = closedLoopControllerConfig(
+      SensorTiming{}, scenario("controller:\n  catalog: my_catalog.yaml\n  annotations: " + notes + "\n").controller);
+  EXPECT_EQ(c.catalog_path, (dir / "trials" / "my_catalog.yaml").string());
+  EXPECT_EQ(c.annotation_path, notes);
+  try {
+    closedLoopControllerConfig(SensorTiming{}, scenario("controller:\n  annotations: notes.yaml\n").controller);
+    ADD_FAILURE() << "a missing file was taken";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("scn.yaml: field 'controller.annotations': expected a file, found no file at "
+                                         "'notes.yaml' (relative to the scenario's folder: "),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ScenarioControllerSection, MistakesNameTheFileFieldAndLine) {

@@ -79,3 +79,33 @@ TEST(GripperStatus, ConfiguredFromTheScenarioWithFieldNamesInErrors) {
   EXPECT_NE(error("sensors:\n  timing: {gripper: {period_us: 5250}}\n").find("not a whole number of physics steps"),
             std::string::npos);
 }
+
+// The status bytes are unsigned and 255 steps long: a motor pushing the fingers open reads no
+// squeeze (0, never -0), a force beyond the range reads its top, and fully open reads the stroke
+// also where a resolution that does not divide it would round past it.
+TEST(GripperStatus, ReadingsStayWithinTheStatusBytes) {
+  GripperStatusSensor status(GripperStatusSettings{0.0004, 235.0 / 255}, 5'000, 0, 0);
+  status.afterStep(0, 0.085, -0.1);
+  EXPECT_EQ(status.latest().force_N, 0.0);
+  EXPECT_FALSE(std::signbit(status.latest().force_N)) << "-0 read as a squeeze's sign";
+  EXPECT_DOUBLE_EQ(status.latest().width_m, 0.085) << "212.5 steps of 0.4 mm rounded to 85.2 mm";
+  status.afterStep(5'000, 0.02, 400.0);
+  EXPECT_NEAR(status.latest().force_N, 235.0, 1e-9);
+  GripperStatusSensor exact(GripperStatusSettings{0, 0}, 5'000, 0, 0);
+  exact.afterStep(0, 0.03, -0.0);
+  EXPECT_FALSE(std::signbit(exact.latest().force_N));
+}
+
+// Captures fall at phase + k periods: with a 2 ms phase the first after t = 0 is at 2 ms, and a
+// change at 3 ms is captured at 7 ms and seen at 12 ms (5 ms late).
+TEST(GripperStatus, CapturesAtItsPhase) {
+  GripperStatusSensor status(GripperStatusSettings{0, 0}, 5'000, 2'000, 5'000);
+  TimeUs first_capture = -1, change_seen = -1;
+  for (TimeUs t = kStep_us; t <= 20'000; t += kStep_us) {
+    status.afterStep(t, 0.05, t >= 3'000 ? 2.0 : 1.0);
+    if (first_capture < 0 && status.latest().capture_us > 0) first_capture = status.latest().capture_us;
+    if (change_seen < 0 && status.latest().force_N == 2.0) change_seen = t;
+  }
+  EXPECT_EQ(first_capture, 2'000);
+  EXPECT_EQ(change_seen, 12'000);
+}
