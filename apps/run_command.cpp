@@ -23,6 +23,7 @@
 #ifdef TWIN_HAVE_SENSORS
 #include "sensors/png_writer.h"
 #include "sensors/rig/episode_dump.h"
+#include "sensors/rig/non_finite_watch.h"
 #include "sensors/rig/sensor_rig.h"
 #include "sensors/rig/sensor_rig_config.h"
 #endif
@@ -55,15 +56,17 @@ DumpStampWidths stampWidths(const SensorRigSettings& sensors, double max_s) {
 }
 
 /// Finishes a dump and says what it holds.
-void finishDump(EpisodeDump& dump, bool camera_enabled) {
-  const std::string sheet = dump.finish();
+void finishDump(EpisodeDump& dump, bool camera_enabled, bool interrupted) {
+  const std::string sheet = dump.finish(interrupted ? EpisodeDump::Ending::kInterrupted : EpisodeDump::Ending::kComplete);
+  const std::string as = interrupted ? ".interrupted" : "";
   const auto frames = [](int n, const char* stream) {
     return std::to_string(n) + " " + stream + (n == 1 ? " frame" : " frames");
   };
   std::cerr << "twin run: dumped " << frames(dump.cameraFrames(), "camera") << ", "
-            << frames(dump.tactileFrames(), "tactile") << ", ft.csv, tactile.csv, camera.csv"
+            << frames(dump.tactileFrames(), "tactile") << ", ft" << as << ".csv, tactile" << as << ".csv, camera" << as
+            << ".csv"
             << (sheet.empty() ? std::string(" and no contact sheet (no image was delivered)")
-                              : (dump.cameraFrames() > 0 ? ", depth_preview.png and " : " and ") + sheet)
+                              : (dump.cameraFrames() > 0 ? ", depth_preview" + as + ".png and " : " and ") + sheet)
             << std::endl;
   // A period or latency as long as the episode is valid timing, but leaves its stream empty.
   std::string empty;
@@ -77,14 +80,15 @@ void finishDump(EpisodeDump& dump, bool camera_enabled) {
 #endif
 
 int run(RunOptions o) {
-  // Folders as paths, not as typed: "o/x/../d" would make o/x on its way to o/d, and a failed run
-  // could not take it away again.
   for (std::string* folder : {&o.out_dir, &o.dump_dir})
-    if (!folder->empty()) *folder = std::filesystem::path(*folder).lexically_normal().string();
+    if (!folder->empty()) *folder = folderAsPath(*folder);
   const InterruptScope interrupt_scope;  // Ctrl-C ends the trial early and keeps what it produced
   std::vector<ConfigOverride> overrides;  // --set, parsed before anything else
   std::filesystem::path trace_tmp;  // set once opened; removed again if the run fails
   FolderToMake made_out, made_dump;  // what this run creates; what of it is left empty goes again if it fails
+  // One twin run per folder at a time (core/folder_lock.h), held until its files are in place, and
+  // on failure until what it made is cleaned up: a run let in earlier could lose its files to it.
+  std::vector<FolderLock> locks;
 #ifdef TWIN_HAVE_SENSORS
   // Outside the try, so that a failed run can tell whether its dump received anything.
   std::unique_ptr<EpisodeDump> dump;
@@ -101,6 +105,7 @@ int run(RunOptions o) {
 #endif
     for (int pass = 0; pass < 2; ++pass)  // either may hold the other
       for (const FolderToMake* made : {&made_dump, &made_out}) removeIfLeftEmpty(*made);
+    locks.clear();
     std::cerr << "twin run: error: " << message << std::endl;
     return rc;
   };
@@ -139,8 +144,13 @@ int run(RunOptions o) {
     const SensorRigSettings sensors =
         scenario.sensors || emulates_sensors ? sensorRigSettingsFor(scenario) : defaultSensorRigSettings();
 #ifdef TWIN_HAVE_CONTROLLER
-    // So is the controller section, which only a closed-loop run uses.
-    if (scenario.controller) (void)closedLoopControllerConfig(sensors.timing, scenario.controller);
+    // So is the controller section, which only a closed-loop run uses; in one, also against the
+    // gripper the method reads.
+    if (!o.method.empty())
+      checkForcesReadable(closedLoopControllerConfig(sensors.timing, scenario.controller), o.method,
+                          sensors.gripper.force_resolution_N, o.scenario);
+    else if (scenario.controller)
+      (void)closedLoopControllerConfig(sensors.timing, scenario.controller);
     // Every method finds the object in the camera's images: without them it would time out
     // perceiving, a failed trial that says nothing about the method.
     if (!o.method.empty() && !sensors.camera_enabled)
@@ -149,15 +159,19 @@ int run(RunOptions o) {
                        "(the scripted grasp, without --method, runs with the camera off)");
 #endif
 #endif
+    checkNotDangling(o.out_dir, "--out");
+    if (!o.dump_dir.empty()) checkNotDangling(o.dump_dir, "--dump");
     made_out = folderToMake(o.out_dir);
     if (!o.dump_dir.empty()) made_dump = folderToMake(o.dump_dir);
-    std::filesystem::create_directories(o.out_dir);
-    // One twin run per folder at a time (core/folder_lock.h), held until its files are in place.
-    std::vector<FolderLock> locks;
+    // A folder another run made first, between the look and the making, is not this run's to take
+    // away (create_directories says whether it made the folder itself).
+    if (!std::filesystem::create_directories(o.out_dir)) made_out = {};
     locks.reserve(2);
     locks.emplace_back(o.out_dir, "--out");
     if (!o.dump_dir.empty()) {
-      std::filesystem::create_directories(o.dump_dir);
+      if (!std::filesystem::create_directories(o.dump_dir) && !made_dump.empty() &&
+          !std::filesystem::equivalent(o.dump_dir, o.out_dir))
+        made_dump = {};
       if (!std::filesystem::equivalent(o.dump_dir, o.out_dir)) locks.emplace_back(o.dump_dir, "--dump");
     }
     for (const FolderLock& lock : locks)
@@ -168,7 +182,9 @@ int run(RunOptions o) {
     const std::filesystem::path dir(o.out_dir);
     trace_tmp = dir / "trace.csv.tmp";
     std::ofstream trace(trace_tmp);
-    if (!trace) throw InputError(trace_tmp.string(), "", "cannot write the trace");
+    if (!trace)
+      throw InputError(trace_tmp.string(), "",
+                       std::string("cannot write the trace (") + std::strerror(errno) + "; choose another --out)");
     std::cerr << "twin run: " << scenario.name << " (seed " << scenario.seed << "), ";
     if (o.method.empty()) std::cerr << "scripted grasp, " << scenario.durationSeconds() << " s simulated" << std::endl;
     else std::cerr << o.method << " controller in closed loop, up to " << o.max_duration_s << " s simulated" << std::endl;
@@ -181,7 +197,7 @@ int run(RunOptions o) {
       options.max_duration_s = o.max_duration_s;
       options.dump = dump.get();
       s = runClosedLoopEpisode(scenario, options, trace, &std::cerr);
-      if (dump) finishDump(*dump, sensors.camera_enabled);
+      if (dump) finishDump(*dump, sensors.camera_enabled, s.interrupted);
 #else
       throw InputError("command line", "--method", "this build has no controller (configure with -DTWIN_WITH_CONTROLLER=ON)");
 #endif
@@ -190,12 +206,20 @@ int run(RunOptions o) {
     } else {
 #ifdef TWIN_HAVE_SENSORS
       dump = std::make_unique<EpisodeDump>(o.dump_dir, stampWidths(sensors, scenario.durationSeconds()));
-      SensorRig rig(sensors, scenario.seed, *dump);
+      NonFiniteWatch watch(dump.get());
+      SensorRig rig(sensors, scenario.seed, watch);
       if (sensors.camera_enabled) std::cerr << "twin run: sensors on, camera rendered by " << rig.rendererName() << std::endl;
       else std::cerr << "twin run: sensors on, camera off (sensors.camera_enabled: false)" << std::endl;
       s = runScriptedEpisode(scenario, trace, &std::cerr, &rig);
       s.camera_renderer = rig.rendererName();
-      finishDump(*dump, sensors.camera_enabled);
+      // The scripted grasp does not read its sensors, so it ran on; but a sensor model's NaN is a
+      // failure of the simulation all the same, never a successful run (README, exit code 3).
+      if (!watch.nonFinite().empty() && !s.sim_failure) {
+        s.sim_failure = true;
+        s.success = false;
+        s.failure_reason = "simulation failure: " + watch.nonFinite();
+      }
+      finishDump(*dump, sensors.camera_enabled, s.interrupted);
 #else
       throw InputError("command line", "--dump", "this build has no sensor emulators (configure with -DTWIN_WITH_SENSORS=ON)");
 #endif
@@ -217,7 +241,11 @@ int run(RunOptions o) {
                 << numberForMessage(s.sim_time_s) << " s: no summary written"
                 << (made_out.empty() ? " (earlier outputs in " + dir.string() + " are unchanged)" : std::string())
                 << "; the trace so far is " << partial.string()
-                << (o.dump_dir.empty() ? "" : ", and " + o.dump_dir + " holds the sensors' frames so far") << std::endl;
+                << (o.dump_dir.empty() ? ""
+                                       : ", and " + o.dump_dir +
+                                             " holds the sensors' frames so far (their CSVs as *.interrupted.csv, the "
+                                             "contact sheet as contact_sheet.interrupted.png)")
+                << std::endl;
       return 128 + sig;  // the shell's convention for a process ended by that signal
     }
     // The summary is written in full (or the run fails, leaving the earlier files) before either

@@ -1,6 +1,9 @@
 #include "apps/run_folders.h"
 
+#include <algorithm>
 #include <iostream>
+
+#include "core/error.h"
 
 namespace twin {
 namespace {
@@ -22,6 +25,25 @@ std::size_t depthHolding(const fs::path& path, const std::string& folder) {
 }
 
 }  // namespace
+
+std::string folderAsPath(const std::string& folder) {
+  const fs::path p(folder);
+  if (std::none_of(p.begin(), p.end(), [](const fs::path& part) { return part == ".."; }))
+    return p.lexically_normal().string();
+  std::error_code ec;
+  const fs::path resolved = fs::weakly_canonical(fs::absolute(p, ec), ec);
+  return ec ? p.lexically_normal().string() : resolved.string();
+}
+
+void checkNotDangling(const std::string& folder, const std::string& option) {
+  fs::path p(folder);
+  if (!p.empty() && p.filename().empty()) p = p.parent_path();  // a trailing '/' would follow the link
+  std::error_code ec;
+  if (!fs::is_symlink(fs::symlink_status(p, ec)) || fs::exists(p, ec)) return;
+  throw InputError("command line", option,
+                   "'" + folder + "' is a symbolic link to " + textForMessage(fs::read_symlink(p, ec).string()) +
+                       ", which does not exist; make that folder or choose another " + option);
+}
 
 FolderToMake folderToMake(const std::string& folder) {
   FolderToMake m;

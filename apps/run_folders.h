@@ -7,6 +7,16 @@
 
 namespace twin {
 
+/// An --out or --dump folder as the system will find it: "o/x/../d" written as o/d (else
+/// create_directories makes o/x on its way there, and a failed run could not take it away), but
+/// a ".." after a symbolic link taken where the system takes it, beside the link's target ("L/../x"
+/// is not the x beside L), by resolving the part that exists. Without "..", as written.
+std::string folderAsPath(const std::string& folder);
+
+/// InputError naming `option` when `folder` is a symbolic link to nothing (creating it fails with
+/// a bare "File exists").
+void checkNotDangling(const std::string& folder, const std::string& option);
+
 /// A folder a run is about to create: `leaf` itself and `top`, the outermost of its parents that
 /// did not exist either (--dump a/b/c with only a there: top is a/b). Empty when it exists already.
 struct FolderToMake {

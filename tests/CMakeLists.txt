@@ -23,6 +23,9 @@ foreach(dir ${TWIN_TEST_LABEL_DIRS})
     if(TARGET twin_trial AND label STREQUAL "scenario")
       target_link_libraries(${name} PRIVATE twin_trial)
     endif()
+    if(name STREQUAL "test_run_folders")
+      target_sources(${name} PRIVATE ${CMAKE_SOURCE_DIR}/apps/run_folders.cpp)  # part of the twin executable
+    endif()
     if(label STREQUAL "app")
       add_dependencies(${name} twin)  # these tests run the command line as a user would
       foreach(bench twin_bench_tactile twin_bench_camera twin_bench_gl_floor)

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/control_interface.h"
+#include "sensors/rig/non_finite_watch.h"
 #include "sensors/rig/sensor_rig.h"
 
 namespace twin {
@@ -21,12 +22,11 @@ class InboxSink : public MessageSink {
   SensorInbox inbox;
   /// The first message delivered with a value that is not finite, said ("the wrist F/T delivered a
   /// non-finite force_S_N at t = 1.2 s"); "" while none was.
-  const std::string& nonFinite() const { return non_finite_; }
+  const std::string& nonFinite() const { return watch_.nonFinite(); }
 
  private:
-  void noteNonFinite(const char* sensor, const std::string& field, TimeUs delivered_us);
   MessageSink* forward_;
-  std::string non_finite_;
+  NonFiniteWatch watch_{nullptr};  // checks each message; the inbox and the dump get it here
 };
 
 }  // namespace twin

@@ -32,12 +32,15 @@ int digits(double n) {
 
 // The CSVs are written under a name of their own and take their place in finish(): a run that
 // fails on its way (no EGL display, a bad configuration found late) leaves an earlier dump's CSVs
-// whole, listing its frames.
+// whole, listing its frames, and an earlier failed run's .partial ones too unless this run has
+// measurements of its own to keep in their place.
+constexpr const char* kWriting = ".writing";
 constexpr const char* kPartial = ".partial";
+constexpr const char* kCsvNames[] = {"ft", "tactile", "camera"};
 
 std::ofstream openCsv(const std::string& path, const char* header) {
-  std::ofstream out(path + kPartial);
-  if (!out) throw InputError(path + kPartial, "", "cannot write the dump file");
+  std::ofstream out(path + kWriting);
+  if (!out) throw InputError(path + kWriting, "", std::string("cannot write the dump file (") + std::strerror(errno) + ")");
   out << header;
   return out;
 }
@@ -53,11 +56,11 @@ DumpStampWidths dumpStampWidthsFor(double max_episode_s, TimeUs shortest_period_
 }
 
 EpisodeDump::EpisodeDump(const std::string& dir, const DumpStampWidths& widths) : dir_(dir), widths_(widths) {
-  for (const char* sub : {"camera", "tactile"}) {
-    const std::filesystem::path folder = std::filesystem::path(dir) / sub;
-    if (std::filesystem::create_directories(folder)) made_folders_.push_back(folder.string());
-  }
   try {
+    for (const char* sub : {"camera", "tactile"}) {
+      const std::filesystem::path folder = std::filesystem::path(dir) / sub;
+      if (std::filesystem::create_directories(folder)) made_folders_.push_back(folder.string());
+    }
     openCsvs();
   } catch (...) {
     removeWhatItMade();  // no destructor runs for an object whose constructor threw
@@ -135,33 +138,47 @@ void EpisodeDump::onCameraFrame(const CameraFrameMsg& m, TimeUs delivered_us) {
 }
 
 EpisodeDump::~EpisodeDump() {
-  if (!finished_ && receivedNothing()) removeWhatItMade();
+  if (finished_) return;
+  if (receivedNothing()) removeWhatItMade();
+  else keepAsPartial();
 }
+
+std::string EpisodeDump::csvPath(int i, const char* suffix) const { return dir_ + "/" + kCsvNames[i] + suffix; }
 
 void EpisodeDump::removeWhatItMade() noexcept {
   std::error_code ignored;  // best effort: this runs while the run's own error is on its way
   for (std::ofstream* csv : {&ft_csv_, &tactile_csv_, &camera_csv_}) csv->close();
-  for (const char* name : {"ft.csv", "tactile.csv", "camera.csv"}) {
-    const std::string path = dir_ + "/" + name + kPartial;
+  for (int i = 0; i < 3; ++i) {
+    const std::string path = csvPath(i, ".csv.writing");
     if (std::filesystem::is_regular_file(path, ignored)) std::filesystem::remove(path, ignored);  // not a folder in its way
   }
   for (const std::string& folder : made_folders_)
     if (std::filesystem::is_empty(folder, ignored)) std::filesystem::remove(folder, ignored);
 }
 
-std::string EpisodeDump::finish() {
-  finished_ = true;
+void EpisodeDump::keepAsPartial() noexcept {
+  std::error_code ignored;
+  for (std::ofstream* csv : {&ft_csv_, &tactile_csv_, &camera_csv_}) csv->close();
+  for (int i = 0; i < 3; ++i)
+    if (std::filesystem::is_regular_file(csvPath(i, ".csv.writing"), ignored))
+      std::filesystem::rename(csvPath(i, ".csv.writing"), csvPath(i, ".csv.partial"), ignored);
+}
+
+std::string EpisodeDump::finish(Ending ending) {
   png_.finish();
+  // Interrupted, the episode's files take names of their own: a whole earlier dump's CSVs and
+  // sheet stay, and nothing reads a stopped episode's as a whole one's.
+  const char* as = ending == Ending::kInterrupted ? ".interrupted" : "";
   // A full disk fails the streams' writes silently: say so rather than leave cut-short CSVs unnoticed.
-  for (const auto& [csv, name] :
-       {std::pair{&ft_csv_, "ft.csv"}, std::pair{&tactile_csv_, "tactile.csv"}, std::pair{&camera_csv_, "camera.csv"}}) {
-    csv->close();
-    const std::string path = dir_ + "/" + name;
-    if (!*csv)
-      throw InputError(path + kPartial, "",
+  std::ofstream* csvs[] = {&ft_csv_, &tactile_csv_, &camera_csv_};
+  for (int i = 0; i < 3; ++i) {
+    csvs[i]->close();
+    if (!*csvs[i])
+      throw InputError(csvPath(i, ".csv"), "",
                        std::string("cannot write the dump file (") + std::strerror(errno) + "; is the disk full?)");
-    std::filesystem::rename(path + kPartial, path);
   }
+  for (int i = 0; i < 3; ++i) std::filesystem::rename(csvPath(i, ".csv.writing"), csvPath(i, (std::string(as) + ".csv").c_str()));
+  finished_ = true;
   // Six RGB frames evenly spaced from the first to the last, and the depth frame at half the
   // episode (as far as it was filmed) as a viewable image.
   std::vector<sensors::RgbImage> tiles;
@@ -172,11 +189,11 @@ std::string EpisodeDump::finish() {
     const sensors::RgbImage preview =
         sensors::depthToRgb(d.rgb.width_px, d.rgb.height_px, d.depth_mm, sensors::depthPreviewRange(d.depth_mm));
     tiles.push_back(preview);
-    sensors::writePngRgb8(dir_ + "/depth_preview.png", preview.width_px, preview.height_px, preview.rgb);
+    sensors::writePngRgb8(dir_ + "/depth_preview" + as + ".png", preview.width_px, preview.height_px, preview.rgb);
   }
   for (const auto& t : strongest_tactile_)
     if (!t.rgb.empty()) tiles.push_back(t);
-  const std::string path = dir_ + "/contact_sheet.png";
+  const std::string path = dir_ + "/contact_sheet" + as + ".png";
   // Four tiles a row, each 240 px high and at most 480 wide: the D435i's 848 x 480 and the pads'
   // 4:3 fit whole; an unusual resolution (4096 x 16) is scaled to the width instead of widening
   // the sheet.

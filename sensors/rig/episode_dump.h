@@ -34,30 +34,39 @@ class EpisodeDump : public MessageSink {
   explicit EpisodeDump(const std::string& dir, const DumpStampWidths& widths = {});
   /// A dump not finished (its run failed) that received nothing removes what it made: the
   /// header-only CSVs and the camera/ and tactile/ folders it created, if still empty. One that
-  /// received measurements keeps them, the CSVs under their .partial names (see finish()).
+  /// received measurements keeps them, the CSVs as NAME.csv.partial (replacing an earlier failed
+  /// run's; until then they are written as NAME.csv.writing, so that a run that fails before its
+  /// first measurement leaves those untouched).
   ~EpisodeDump() override;
   EpisodeDump(const EpisodeDump&) = delete;
   EpisodeDump& operator=(const EpisodeDump&) = delete;
   void onWrench(const WrenchMsg& msg, TimeUs delivered_us) override;
   void onTactile(const TactileMsg& msg, TimeUs delivered_us) override;
   void onCameraFrame(const CameraFrameMsg& msg, TimeUs delivered_us) override;
+  /// How the episode ended: run to its end, or stopped by Ctrl-C (or SIGTERM).
+  enum class Ending { kComplete, kInterrupted };
   /// Waits for every image to be written (throws the first write error), puts the CSVs in place
-  /// (written as NAME.csv.partial until then, so a run that fails first leaves an earlier dump's
-  /// CSVs whole), writes the contact sheet;
-  /// returns its path, or "" when there was nothing to put on it (an episode ended before its first
-  /// frame), and then writes none.
-  std::string finish();
+  /// (written as NAME.csv.writing until then, so a run that fails first leaves an earlier dump's
+  /// CSVs whole), writes the depth preview and the contact sheet; an interrupted episode's CSVs,
+  /// preview and sheet are NAME.interrupted.csv / .png, leaving a whole earlier dump's in place.
+  /// Returns the sheet's path, or "" when there was nothing to put on it (an episode ended before
+  /// its first frame), and then writes none.
+  std::string finish(Ending ending = Ending::kComplete);
   int cameraFrames() const { return camera_frames_; }
   int wrenchSamples() const { return wrench_samples_; }
   int tactileFrames() const { return tactile_frames_[0] + tactile_frames_[1]; }
   bool receivedNothing() const { return wrench_samples_ == 0 && camera_frames_ == 0 && tactileFrames() == 0; }
-  /// finish() was called: the CSVs have their names (or its error was thrown).
+  /// finish() put the CSVs in place under their names (the contact sheet may still have failed).
   bool finished() const { return finished_; }
 
  private:
   void openCsvs();
   /// The header-only CSVs, and the camera/ and tactile/ folders this dump created if still empty.
   void removeWhatItMade() noexcept;
+  /// The CSVs of a failed run that received measurements, under their .partial names.
+  void keepAsPartial() noexcept;
+  /// dir/ft|tactile|camera + suffix, for CSV i in that order.
+  std::string csvPath(int i, const char* suffix) const;
   /// A camera frame kept for the contact sheet and the depth preview.
   struct SheetFrame {
     TimeUs capture_us;

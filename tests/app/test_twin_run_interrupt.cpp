@@ -53,6 +53,8 @@ TEST(TwinRunInterrupt, CtrlCKeepsTheTraceAndDumpSoFarAndTheEarlierSummary) {
   const fs::path dir = freshDir("twin_interrupt");
   const fs::path scenario = writeShortScenario(dir), out = dir / "o", dump = dir / "d";
   seedEarlierOutputs(out);
+  fs::create_directories(dump);
+  std::ofstream(dump / "ft.csv") << "capture_s\n9.5\n";  // an earlier whole dump's
   std::string log;
   const int rc = interruptTwin(dir, "run " + scenario.string() + " --out " + out.string() + " --dump " + dump.string(),
                                "t = 1 s", "INT", &log);
@@ -72,10 +74,13 @@ TEST(TwinRunInterrupt, CtrlCKeepsTheTraceAndDumpSoFarAndTheEarlierSummary) {
   const double t_end = lastTime(partial);
   EXPECT_GE(t_end, 1.0) << log;
   EXPECT_LT(t_end, 5.0) << log;
-  // The dump was finished: its streams hold the frames up to the stop, and the contact sheet exists.
-  EXPECT_TRUE(fs::exists(dump / "contact_sheet.png")) << log;
-  EXPECT_NEAR(lastTime(dump / "ft.csv"), t_end, 0.05);
-  EXPECT_GT(lastTime(dump / "tactile.csv"), 0.5);
+  // The dump was finished: its streams hold the frames up to the stop, and the contact sheet exists,
+  // under names of their own beside the earlier dump's (until 2026-12-26 they replaced its CSVs).
+  EXPECT_TRUE(fs::exists(dump / "contact_sheet.interrupted.png")) << log;
+  EXPECT_NEAR(lastTime(dump / "ft.interrupted.csv"), t_end, 0.05);
+  EXPECT_GT(lastTime(dump / "tactile.interrupted.csv"), 0.5);
+  EXPECT_EQ(lastTime(dump / "ft.csv"), 9.5) << "the earlier dump's CSV was replaced";
+  EXPECT_FALSE(fs::exists(dump / "tactile.csv"));
   fs::remove_all(dir);
 }
 

@@ -212,7 +212,7 @@ TEST(EpisodeDump, NamesSortInTimeOrderHoweverLongTheEpisode) {
   fs::remove_all(dir);
 }
 
-// A disk that fills up under the dump's CSV streams (here ft.csv, written as ft.csv.partial until
+// A disk that fills up under the dump's CSV streams (here ft.csv, written as ft.csv.writing until
 // the dump finishes, points at /dev/full): finish()
 // names the file instead of leaving it cut short without a word.
 TEST(EpisodeDump, AStreamThatCannotBeWrittenIsAnError) {
@@ -220,7 +220,7 @@ TEST(EpisodeDump, AStreamThatCannotBeWrittenIsAnError) {
   const fs::path dir = fs::path(::testing::TempDir()) / "twin_episode_dump_full";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  fs::create_symlink("/dev/full", dir / "ft.csv.partial");
+  fs::create_symlink("/dev/full", dir / "ft.csv.writing");
   {
     EpisodeDump dump(dir.string());
     dump.onWrench(WrenchMsg{}, 4000);
@@ -257,7 +257,9 @@ TEST(EpisodeDump, AnEarlierDumpsCsvsStayUntilTheNewOneFinishes) {
     dump.finish();
   }
   EXPECT_EQ(lines(dir / "tactile.csv").size(), 2u);  // header and the row
-  EXPECT_FALSE(fs::exists(dir / "tactile.csv.partial"));
+  EXPECT_FALSE(fs::exists(dir / "tactile.csv.writing"));
+  // The failed run's measurements stay as its error message said, beside the whole dump's.
+  EXPECT_EQ(lines(dir / "tactile.csv.partial").size(), 2u);
   fs::remove_all(dir);
 }
 
@@ -285,20 +287,56 @@ TEST(EpisodeDump, AnUnfinishedDumpRemovesWhatItMadeOnlyWhenItReceivedNothing) {
   }
   EXPECT_EQ(lines(dir / "ft.csv.partial").size(), 2u) << "the header and the sample delivered";
   EXPECT_TRUE(fs::exists(dir / "tactile.csv.partial"));
+  EXPECT_FALSE(fs::exists(dir / "ft.csv.writing"));
   EXPECT_EQ(lines(dir / "ft.csv"), std::vector<std::string>{"earlier"});
+  // A later run that fails before its first measurement leaves those .partial files as they are
+  // (until 2026-12-26 it emptied them on opening its own, then removed them).
+  { EpisodeDump dump(dir.string()); }
+  EXPECT_EQ(lines(dir / "ft.csv.partial").size(), 2u);
+  EXPECT_FALSE(fs::exists(dir / "ft.csv.writing"));
   fs::remove_all(dir);
 }
 
-// A dump that cannot even open its CSVs (here a folder holds tactile.csv.partial's name) throws,
+// Stopped by Ctrl-C, an episode's CSVs, depth preview and contact sheet take names of their own:
+// a whole earlier dump's in the same folder stay, and still list their frames.
+TEST(EpisodeDump, AnInterruptedDumpLeavesAWholeEarlierOnesCsvsAndSheet) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "twin_episode_dump_interrupted";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* name : {"ft.csv", "tactile.csv", "camera.csv", "contact_sheet.png"})
+    std::ofstream(dir / name) << "earlier\n";
+  {
+    EpisodeDump dump(dir.string());
+    dump.onTactile(padFrame(0, 17000, true), 29000);
+    EXPECT_EQ(dump.finish(EpisodeDump::Ending::kInterrupted), (dir / "contact_sheet.interrupted.png").string());
+  }
+  for (const char* name : {"ft.csv", "tactile.csv", "camera.csv", "contact_sheet.png"})
+    EXPECT_EQ(lines(dir / name), std::vector<std::string>{"earlier"}) << name;
+  EXPECT_EQ(lines(dir / "tactile.interrupted.csv").size(), 2u);  // header and the row
+  EXPECT_TRUE(fs::exists(dir / "ft.interrupted.csv"));
+  EXPECT_FALSE(fs::exists(dir / "tactile.csv.writing"));
+  EXPECT_FALSE(fs::exists(dir / "tactile.csv.partial"));
+  fs::remove_all(dir);
+}
+
+// A dump that cannot even open its CSVs (here a folder holds tactile.csv.writing's name) throws,
 // and takes away what it had made by then: no destructor runs after a constructor that threw.
 TEST(EpisodeDump, ADumpThatCannotStartLeavesNothingOfItsOwn) {
   const fs::path dir = fs::path(::testing::TempDir()) / "twin_episode_dump_blocked";
   fs::remove_all(dir);
-  fs::create_directories(dir / "tactile.csv.partial" / "x");
+  fs::create_directories(dir / "tactile.csv.writing" / "x");
   EXPECT_ANY_THROW(EpisodeDump dump(dir.string()));
   EXPECT_FALSE(fs::exists(dir / "camera"));
   EXPECT_FALSE(fs::exists(dir / "tactile"));
-  EXPECT_FALSE(fs::exists(dir / "ft.csv.partial"));
-  EXPECT_TRUE(fs::exists(dir / "tactile.csv.partial" / "x")) << "not the dump's: kept";
+  EXPECT_FALSE(fs::exists(dir / "ft.csv.writing"));
+  EXPECT_TRUE(fs::exists(dir / "tactile.csv.writing" / "x")) << "not the dump's: kept";
+  fs::remove_all(dir);
+  // Nor when its second folder cannot be made (a file holds tactile/'s name): the camera/ it
+  // had made goes (until 2026-12-26 the folders were made outside the clean-up).
+  fs::create_directories(dir);
+  std::ofstream(dir / "tactile") << "a file";
+  EXPECT_ANY_THROW(EpisodeDump dump(dir.string()));
+  EXPECT_FALSE(fs::exists(dir / "camera"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "tactile"));
   fs::remove_all(dir);
 }
