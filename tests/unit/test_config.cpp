@@ -9,6 +9,19 @@
 using twin::ConfigNode;
 using twin::InputError;
 
+namespace {
+// What `read` throws as an InputError, or "" when it does not.
+template <class Read>
+std::string message(Read read) {
+  try {
+    read();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
 TEST(Config, ReadsTypedValuesWithDefaults) {
   auto c = ConfigNode::loadString("a: 2.5\nb: true\nname: foam\nv: [1, 2, 3]\n", "mem.yaml");
   EXPECT_DOUBLE_EQ(c.number("a"), 2.5);
@@ -57,14 +70,6 @@ TEST(Config, OutOfRangeAndWrongTypeSayWhatWasExpected) {
 // an error that says so, not silently converted.
 TEST(Config, QuotedNumbersAndFlagsAreTextNotValues) {
   auto c = ConfigNode::loadString("age: \"3\"\nn: '4'\non: \"true\"\nxy: [1, \"2\"]\nok: 3\n", "q.yaml");
-  const auto message = [&](auto read) -> std::string {
-    try {
-      read();
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "";
-  };
   EXPECT_NE(message([&] { c.number("age"); }).find("found the quoted text '3'"), std::string::npos);
   EXPECT_NE(message([&] { c.integer("n", 0, 0, 10); }).find("q.yaml: field 'n'"), std::string::npos);
   EXPECT_NE(message([&] { c.boolean("on", false); }).find("found the quoted text 'true'"), std::string::npos);
@@ -140,14 +145,6 @@ TEST(Config, IntegersAreDecimalAndWholeNumbersMayHaveFractionDigitsTheExponentTa
 // A value under an explicit tag is not taken as a number or a flag: !!str 80 is text.
 TEST(Config, TaggedValuesAreNotNumbersOrFlags) {
   auto c = ConfigNode::loadString("a: !!str 80\nb: !!str true\nc: !weird 3\nd: [1, !!str 2]\n", "t.yaml");
-  const auto message = [&](auto read) -> std::string {
-    try {
-      read();
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "";
-  };
   EXPECT_NE(message([&] { c.number("a"); }).find("found '80' tagged tag:yaml.org,2002:str"), std::string::npos)
       << message([&] { c.number("a"); });
   EXPECT_NE(message([&] { c.boolean("b", false); }).find("t.yaml: field 'b': expected true or false"), std::string::npos);
