@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <optional>
 #include <regex>
 #include <set>
@@ -35,43 +36,48 @@ std::string describe(const YAML::Node& n) {
 // is not taken as one. Nor is one under any other tag, whose meaning this reader does not know.
 bool plainScalar(const YAML::Node& n) { return n.IsScalar() && untagged(n); }
 
+std::string rangeText(double lo, double hi) {
+  std::ostringstream s;
+  s << std::setprecision(10) << "[" << lo << ", " << hi << "]";
+  return s.str();
+}
+
 // A whole number as written in decimal: an integer (010 is ten, as in YAML 1.2, not yaml-cpp's
 // octal eight; 0x10 and 0o10 are not decimal) or a number that is whole as written (1e5, 66000.0,
 // 3.2e2: the digits the exponent leaves after the point are zeros; 1.0000000000000001 is not,
-// though it is 1 as a double), within 2^53, where a double holds each one exactly.
+// though it is 1 as a double), within a signed 64-bit integer. Worked on the digits as text, so no
+// rounding of a double enters.
 std::optional<long long> wholeAsWritten(const std::string& text) {
-  static const std::regex literal(R"(([+-]?)([0-9]*)(?:\.([0-9]*))?(?:[eE]([+-]?[0-9]+))?)");
+  static const std::regex literal(R"(([+-]?)([0-9]*)(?:\.([0-9]*))?(?:[eE]([+-]?)([0-9]+))?)");
   std::smatch m;
   if (!std::regex_match(text, m, literal) || (m[2].length() == 0 && m[3].length() == 0)) return std::nullopt;
-  std::string digits = m[2].str() + m[3].str();
-  digits.erase(0, std::min(digits.find_first_not_of('0'), digits.size()));
+  const auto withoutLeadingZeros = [](std::string d) {
+    d.erase(0, std::min(d.find_first_not_of('0'), d.size()));
+    return d;
+  };
+  std::string digits = withoutLeadingZeros(m[2].str() + m[3].str());
   if (digits.empty()) return 0;  // zero, whatever its exponent
-  // The exponent as written, capped far beyond where any non-zero digits could still be whole and
-  // below 2^53 (a longer one only fails the tests below sooner).
-  const std::string e = m[4].str();
-  long long exponent = 0;
-  if (!e.empty()) exponent = e.size() > 6 ? (e[0] == '-' ? -1'000'000 : 1'000'000) : std::stoll(e);
+  // The exponent as written (1e+000005 is 1e5), capped far beyond where non-zero digits could
+  // still be whole and within range: a longer one only fails the tests below.
+  const std::string e = withoutLeadingZeros(m[5].str());
+  const long long magnitude = e.size() > 6 ? 1'000'000 : (e.empty() ? 0 : std::stoll(e));
+  const long long exponent = m[4].str() == "-" ? -magnitude : magnitude;
   const long long shift = exponent - static_cast<long long>(m[3].length());  // value = digits x 10^shift
+  constexpr std::size_t kMaxDigits = 19;  // LLONG_MAX, 9223372036854775807, has 19
   if (shift < 0) {
     if (-shift > static_cast<long long>(digits.size())) return std::nullopt;  // below 1, not 0
     const std::size_t keep = digits.size() - static_cast<std::size_t>(-shift);
     if (digits.find_first_not_of('0', keep) != std::string::npos) return std::nullopt;  // a fraction
     digits.resize(keep);
   } else {
-    if (static_cast<long long>(digits.size()) + shift > 16) return std::nullopt;  // beyond 2^53
+    if (static_cast<long long>(digits.size()) + shift > static_cast<long long>(kMaxDigits)) return std::nullopt;
     digits.append(static_cast<std::size_t>(shift), '0');
   }
-  if (digits.size() > 16) return std::nullopt;
-  constexpr long long kExactDouble = 9'007'199'254'740'992LL;  // 2^53
-  const long long value = std::stoll(digits);
-  if (value > kExactDouble) return std::nullopt;
-  return m[1].str() == "-" ? -value : value;
-}
-
-std::string rangeText(double lo, double hi) {
-  std::ostringstream s;
-  s << std::setprecision(10) << "[" << lo << ", " << hi << "]";
-  return s.str();
+  // Beyond the range, as text: 19 digits compare as numbers do.
+  const std::string limit = m[1].str() == "-" ? "9223372036854775808" : "9223372036854775807";
+  if (digits.size() > kMaxDigits || (digits.size() == kMaxDigits && digits > limit)) return std::nullopt;
+  if (m[1].str() == "-") return digits == limit ? std::numeric_limits<long long>::min() : -std::stoll(digits);
+  return std::stoll(digits);
 }
 
 }  // namespace

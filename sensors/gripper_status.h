@@ -17,19 +17,21 @@
 
 namespace twin {
 
-/// The 2F-85's stroke: the opening between the pad faces when fully open.
+/// The 2F-85's stroke (the opening between the pad faces when fully open) and grip-force range:
+/// what the status bytes span, whatever their step.
 constexpr double kGripperStroke_m = 0.085;
+constexpr double kGripperForceRange_N = 235.0;
 
 struct GripperStatusSettings {
-  double width_resolution_m = kGripperStroke_m / 255;  ///< POSITION byte over the 85 mm stroke; 0: exact
-  double force_resolution_N = 235.0 / 255;             ///< CURRENT byte over the 235 N range; 0: exact
+  double width_resolution_m = kGripperStroke_m / 255;      ///< POSITION byte over the 85 mm stroke; 0: exact
+  double force_resolution_N = kGripperForceRange_N / 255;  ///< CURRENT byte over the 235 N range; 0: exact
 };
 
 /// What the controller sees of the gripper.
 struct GripperStatus {
   TimeUs capture_us = 0;
   double width_m = kGripperStroke_m;  ///< between the pad faces, in [0, stroke]; open until the first status arrives
-  double force_N = 0;                 ///< squeeze force per finger, from the motor effort; >= 0
+  double force_N = 0;                 ///< squeeze force per finger, from the motor effort; in [0, range]
 };
 
 class GripperStatusSensor {
@@ -43,7 +45,8 @@ class GripperStatusSensor {
   const GripperStatus& latest() const { return latest_; }
 
  private:
-  static double quantise(double value, double resolution);
+  /// `value` in [0, range], rounded to the nearest step of `resolution` (0: exact).
+  static double quantise(double value, double resolution, double range);
   GripperStatusSettings settings_;
   PeriodicSampler sampler_;
   DelayLine<GripperStatus> line_;

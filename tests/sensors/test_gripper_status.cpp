@@ -80,9 +80,10 @@ TEST(GripperStatus, ConfiguredFromTheScenarioWithFieldNamesInErrors) {
             std::string::npos);
 }
 
-// The status bytes are unsigned and 255 steps long: a motor pushing the fingers open reads no
-// squeeze (0, never -0), a force beyond the range reads its top, and fully open reads the stroke
-// also where a resolution that does not divide it would round past it.
+// The readings stay within what the bytes span: a motor pushing the fingers open reads no squeeze
+// (0, never -0), a force beyond the 235 N range reads its top, and fully open reads the stroke also
+// where a resolution that does not divide it would round past it. A step finer than the byte's
+// reads the same range, not 255 of its steps (0.01 N steps read 2.55 N at most, for a day).
 TEST(GripperStatus, ReadingsStayWithinTheStatusBytes) {
   GripperStatusSensor status(GripperStatusSettings{0.0004, 235.0 / 255}, 5'000, 0, 0);
   status.afterStep(0, 0.085, -0.1);
@@ -94,6 +95,10 @@ TEST(GripperStatus, ReadingsStayWithinTheStatusBytes) {
   GripperStatusSensor exact(GripperStatusSettings{0, 0}, 5'000, 0, 0);
   exact.afterStep(0, 0.03, -0.0);
   EXPECT_FALSE(std::signbit(exact.latest().force_N));
+  GripperStatusSensor fine(GripperStatusSettings{0.0001, 0.01}, 5'000, 0, 0);
+  fine.afterStep(0, 0.0600, 5.0);
+  EXPECT_NEAR(fine.latest().width_m, 0.0600, 1e-12);
+  EXPECT_NEAR(fine.latest().force_N, 5.0, 1e-12);
 }
 
 // Captures fall at phase + k periods: with a 2 ms phase the first after t = 0 is at 2 ms, and a

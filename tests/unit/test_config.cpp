@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "core/config.h"
 #include "core/error.h"
@@ -99,8 +100,10 @@ TEST(Config, FlagsAreTrueOrFalseAndWholeNumbersMayBeWrittenAsNumbers) {
   EXPECT_EQ(c.integer("p", 0, 0, 1'000'000), 100'000);
   EXPECT_EQ(c.integer("q", 0, 0, 1'000'000), 66'000);
   EXPECT_EQ(c.integer("t", 0, -10, 10), -4);
-  // Not whole as written, though some are as doubles (u is 1.0, w is 2^52, v rounds to 2^53).
-  for (const char* key : {"r", "s", "u", "v", "w"}) EXPECT_THROW(c.integer(key, 0, -1, 1LL << 62), InputError) << key;
+  // Not whole as written, though some are as doubles (u is 1.0, w is 2^52 + 0.5 rounded); v is
+  // whole as written, exactly, though no double holds it.
+  for (const char* key : {"r", "s", "u", "w"}) EXPECT_THROW(c.integer(key, 0, -1, 1LL << 62), InputError) << key;
+  EXPECT_EQ(c.integer("v", 0, 0, 1LL << 62), 9'007'199'254'740'993LL);
   try {
     c.integer("p", 0, 0, 10);
     FAIL();
@@ -114,8 +117,9 @@ TEST(Config, FlagsAreTrueOrFalseAndWholeNumbersMayBeWrittenAsNumbers) {
 // whole as written in any form (3.2e2, 1.5e3) is that whole number.
 TEST(Config, IntegersAreDecimalAndWholeNumbersMayHaveFractionDigitsTheExponentTakes) {
   auto c = ConfigNode::loadString("a: 020\nb: 01750\nc: 017\nd: 3.2e2\ne: 1.5e3\nf: 0x10\ng: 0o10\nh: 1.25e1\n"
-                                  "i: 0e999\nj: 12.50e1\nk: 9007199254740992\nl: 9007199254740993\nm: 1e17\n"
-                                  "n: 123456789e-4\no: -0012\np: 5.\nq: .5e1\n",
+                                  "i: 0e999\nj: 12.50e1\nk: 9007199254740993\nl: 9223372036854775808\nm: 1e19\n"
+                                  "n: 123456789e-4\no: -0012\np: 5.\nq: .5e1\nr: 1e+000005\ns: 10e-000001\n"
+                                  "t: 9223372036854775807\nu: -9223372036854775808\nv: 1e9999999\nw: 1e-9999999\n",
                                   "i.yaml");
   EXPECT_EQ(c.integer("a", 0, 0, 100), 20);
   EXPECT_EQ(c.integer("b", 0, 0, 10'000), 1750);
@@ -124,13 +128,17 @@ TEST(Config, IntegersAreDecimalAndWholeNumbersMayHaveFractionDigitsTheExponentTa
   EXPECT_EQ(c.integer("e", 0, 0, 10'000), 1500);
   EXPECT_EQ(c.integer("i", 7, 0, 10), 0);
   EXPECT_EQ(c.integer("j", 0, 0, 1000), 125);
-  EXPECT_EQ(c.integer("k", 0, 0, 1LL << 62), 9'007'199'254'740'992LL);
+  EXPECT_EQ(c.integer("k", 0, 0, 1LL << 62), 9'007'199'254'740'993LL) << "a seed beyond 2^53, exact";
+  EXPECT_EQ(c.integer("r", 0, 0, 1'000'000), 100'000);
+  EXPECT_EQ(c.integer("s", 0, 0, 100), 1);
+  EXPECT_EQ(c.integer("t", 0, 0, std::numeric_limits<long long>::max()), std::numeric_limits<long long>::max());
+  EXPECT_EQ(c.integer("u", 0, std::numeric_limits<long long>::min(), 0), std::numeric_limits<long long>::min());
   EXPECT_EQ(c.integer("o", 0, -100, 100), -12);
   EXPECT_EQ(c.integer("p", 0, 0, 100), 5);
   EXPECT_EQ(c.integer("q", 0, 0, 100), 5);
-  for (const char* key : {"f", "g", "h", "l", "m", "n"}) {
+  for (const char* key : {"f", "g", "h", "l", "m", "n", "v", "w"}) {
     try {
-      c.integer(key, 0, -1, 1LL << 62);
+      c.integer(key, 0, std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max());
       ADD_FAILURE() << key << " was taken as an integer";
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("i.yaml: field '" + std::string(key) + "': expected an integer"),
