@@ -148,7 +148,7 @@ int run(RunOptions o) {
     // gripper the method reads.
     if (!o.method.empty())
       checkForcesReadable(closedLoopControllerConfig(sensors.timing, scenario.controller), o.method,
-                          sensors.gripper.force_resolution_N, o.scenario);
+                          sensors.gripper.force_resolution_N, o.scenario, scenario.controller);
     else if (scenario.controller)
       (void)closedLoopControllerConfig(sensors.timing, scenario.controller);
     // Every method finds the object in the camera's images: without them it would time out

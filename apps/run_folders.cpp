@@ -38,11 +38,15 @@ std::string folderAsPath(const std::string& folder) {
 void checkNotDangling(const std::string& folder, const std::string& option) {
   fs::path p(folder);
   if (!p.empty() && p.filename().empty()) p = p.parent_path();  // a trailing '/' would follow the link
+  // The folder or any folder on its way to it (--out lk/dang/x): the first that exists ends it.
   std::error_code ec;
-  if (!fs::is_symlink(fs::symlink_status(p, ec)) || fs::exists(p, ec)) return;
-  throw InputError("command line", option,
-                   "'" + folder + "' is a symbolic link to " + textForMessage(fs::read_symlink(p, ec).string()) +
-                       ", which does not exist; make that folder or choose another " + option);
+  for (; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    if (!fs::is_symlink(fs::symlink_status(p, ec))) continue;
+    throw InputError("command line", option,
+                     "'" + p.string() + "'" + (p.string() == folder ? "" : " (on the way to '" + folder + "')") +
+                         " is a symbolic link to " + textForMessage(fs::read_symlink(p, ec).string()) +
+                         ", which does not exist; make that folder or choose another " + option);
+  }
 }
 
 FolderToMake folderToMake(const std::string& folder) {
@@ -83,8 +87,9 @@ void warnAboutEarlierDump(const std::string& dump_dir) {
   if (images > 0)
     std::cerr << "twin run: warning: " << dump_dir << " already holds " << images << (images == 1 ? " image" : " images")
               << " of an earlier dump; images of the same name are overwritten and the others stay (a depth "
-                 "preview too, where this run films nothing), and its CSVs are replaced when this run ends (dump "
-                 "into an empty folder for one episode alone)"
+                 "preview too, where this run films nothing), and its CSVs are replaced when this run ends (if it "
+                 "is interrupted, its own are *.interrupted.csv, and the earlier CSVs then list frames it may have "
+                 "overwritten; dump into an empty folder for one episode alone)"
               << std::endl;
 }
 

@@ -8,7 +8,7 @@
 #
 # Writes into $OUT (the device tool brings back at most 8 files): gpu_check.log (everything
 # printed), the synthetic scene's last frame (synthetic_lp1_{rgb,depth,sheet}.png), the
-# default run's summary.json and contact_sheet.png, and the full method's closed loop
+# default run's summary.json and contact sheet, and the full method's closed loop
 # (full_trace.csv, full_summary.json), compared in the log with the bundle's run on llvmpipe.
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -69,8 +69,12 @@ step 60 "camera, synthetic 38k-triangle scene" "${pin[@]}" "$bundle/bin/twin_ben
 run_dir=$(mktemp -d)
 step 150 "default run with --dump" "$bundle/bin/twin" run assets/scenarios/default_grasp.yaml \
   --out "$run_dir/out" --dump "$run_dir/dump"
-cp "$run_dir/out/summary.json" "$run_dir/dump/contact_sheet.png" "$out/" 2>/dev/null ||
-  echo "(the default run left no summary.json or contact_sheet.png)"
+# A run its time limit stopped names its sheet contact_sheet.interrupted.png, and writes no summary.
+copied=0
+for f in "$run_dir/out/summary.json" "$run_dir/dump/contact_sheet.png" "$run_dir/dump/contact_sheet.interrupted.png"; do
+  if [ -f "$f" ]; then cp "$f" "$out/" && copied=$((copied + 1)); fi
+done
+[ "$copied" -gt 0 ] || echo "(the default run left no summary.json or contact sheet)"
 # The closed loop reads the depth image: compare its trace with the bundle's, made on llvmpipe.
 step 200 "full method, closed loop" "$bundle/bin/twin" run assets/scenarios/default_grasp.yaml --method full \
   --out "$run_dir/full"

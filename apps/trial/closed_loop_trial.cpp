@@ -100,7 +100,7 @@ ControllerConfig closedLoopControllerConfig(const SensorTiming& timing, const st
 }
 
 void checkForcesReadable(const ControllerConfig& config, const std::string& method, double force_step_N,
-                         const std::string& scenario_file) {
+                         const std::string& scenario_file, const std::optional<ConfigNode>& section) {
   const MethodFlags flags = methodFlags(method);
   const double half_step = 0.5 * force_step_N;
   const auto check = [&](const char* field, double force_N, const char* what) {
@@ -108,7 +108,8 @@ void checkForcesReadable(const ControllerConfig& config, const std::string& meth
     std::ostringstream s;
     s << "the method '" << method << "' " << what << " in the gripper's force reading, which is in steps of "
       << force_step_N << " N (sensors.gripper.force_resolution_N) and reads 0 below half a step; expected at least "
-      << half_step << " N, found " << force_N;
+      << half_step << " N, found " << force_N
+      << (section && section->has(field) ? "" : " (its default: set it, or a finer sensors.gripper.force_resolution_N)");
     throw InputError(scenario_file, std::string("controller.") + field, s.str());
   };
   if (!flags.use_gelsight) check("contact_force_N", config.contact_force_N, "sees contact only as a squeeze");
@@ -137,7 +138,7 @@ EpisodeSummary runClosedLoopEpisode(const Scenario& scenario, const ClosedLoopOp
 
   ControllerConfig config = closedLoopControllerConfig(sensors.timing, scenario.controller);
   config.gripper_force_step_N = sensors.gripper.force_resolution_N;
-  checkForcesReadable(config, options.method, config.gripper_force_step_N, scenario.source_file);
+  checkForcesReadable(config, options.method, config.gripper_force_step_N, scenario.source_file, scenario.controller);
   std::unique_ptr<ControlPolicy> controller = makeController(options.method, scene.description(), config);
   GraspTask task;
   task.category = scenario.object.category.empty() ? scenario.object.name : scenario.object.category;

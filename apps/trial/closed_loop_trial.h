@@ -39,8 +39,9 @@ ControllerConfig closedLoopControllerConfig(const SensorTiming& timing,
 /// pads detects contact by a non-zero reading, which a closing force (controller.contact_force_N)
 /// under half a step never gives; the impedance baseline waits for its constant force
 /// (controller.classical_grip_force_N) the same way. Without this, such a trial only times out.
+/// `section`: the scenario's controller section, to say whether the force was set or is the default.
 void checkForcesReadable(const ControllerConfig& config, const std::string& method, double force_step_N,
-                         const std::string& scenario_file);
+                         const std::string& scenario_file, const std::optional<ConfigNode>& section = std::nullopt);
 
 /// Runs the scenario's object and sensors with the chosen controller. The summary adds the
 /// method, pose_error_mm / pose_error_deg (RMS tcp tracking error against the controller's

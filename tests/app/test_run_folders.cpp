@@ -42,8 +42,16 @@ TEST(RunFolders, ALinkToNothingIsAnErrorNamingTheOption) {
     EXPECT_NE(std::string(e.what()).find("command line: field '--dump': "), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("which does not exist"), std::string::npos) << e.what();
   }
+  try {
+    checkNotDangling((d / "L" / "x" / "y").string(), "--out");  // a link to nothing on the way
+    ADD_FAILURE() << "a dangling link on the way was taken";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("(on the way to '" + (d / "L" / "x" / "y").string() + "')"), std::string::npos)
+        << e.what();
+  }
   fs::create_directories(d / "gone");
   EXPECT_NO_THROW(checkNotDangling((d / "L").string(), "--dump"));
+  EXPECT_NO_THROW(checkNotDangling((d / "L" / "x" / "y").string(), "--out"));
   EXPECT_NO_THROW(checkNotDangling((d / "new").string(), "--out"));
   fs::remove_all(d);
 }

@@ -109,7 +109,9 @@ TEST(ClosedLoopGripperReading, AForceTheReadingCannotShowIsAnInputError) {
   };
   EXPECT_EQ(message("no_tactile", 235.0 / 255), "");  // 0.5 N closes against a 0.46 N half step
   EXPECT_NE(message("no_tactile", 1.2).find("s.yaml: field 'controller.contact_force_N'"), std::string::npos);
-  EXPECT_NE(message("vision_only", 1.2).find("expected at least 0.6 N, found 0.5"), std::string::npos);
+  EXPECT_NE(message("vision_only", 1.2).find("expected at least 0.6 N, found 0.5 (its default: set it, or a finer "
+                                             "sensors.gripper.force_resolution_N)"),
+            std::string::npos);
   EXPECT_EQ(message("full", 1.2), "") << "the full method sees contact in its pads";
   c.classical_grip_force_N = 0.3;
   EXPECT_NE(message("impedance", 235.0 / 255).find("field 'controller.classical_grip_force_N'"), std::string::npos);
