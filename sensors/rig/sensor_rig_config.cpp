@@ -1,5 +1,6 @@
 #include "sensors/rig/sensor_rig_config.h"
 
+#include <cmath>
 #include <iomanip>
 #include <optional>
 #include <sstream>
@@ -53,6 +54,39 @@ sensors::Light loadLight(const ConfigNode& n) {
   l.colour = Eigen::Vector3f(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
   l.intensity = static_cast<float>(n.numberIn("intensity", 1.0, 0.0, 100.0));
   return l;
+}
+
+}  // namespace
+
+namespace {
+
+// Every image captured is held until its delivery, a latency later: latency / period of them at
+// once. A camera at 2 kHz with a 1 s latency held 2,000 frames (4.4 GB for a 1 s episode, and
+// tens of GB at a finer step), though each stream's period and latency are valid alone. At most
+// kMaxImagesInFlight_bytes per stream, an error naming the latency (or the period, where the
+// latency is the default).
+void checkImagesInFlight(const ConfigNode& n, const SensorRigSettings& s) {
+  constexpr double kMaxImagesInFlight_bytes = 1024.0 * 1024 * 1024;
+  const auto check = [&](const char* sensor, TimeUs period_us, TimeUs latency_us, double frame_bytes) {
+    const double frames = std::floor(static_cast<double>(latency_us) / static_cast<double>(period_us)) + 1;
+    if (frames * frame_bytes <= kMaxImagesInFlight_bytes) return;
+    std::ostringstream m;
+    m << std::setprecision(3) << "holds " << static_cast<long long>(frames) << " frames in flight (latency / period), "
+      << frames * frame_bytes / kMaxImagesInFlight_bytes << " GiB of images in memory at once; expected at most 1 GiB: "
+      << "a shorter latency_ms, a longer period or smaller images";
+    const std::optional<ConfigNode> timing = n.optionalMap("timing");
+    const std::optional<ConfigNode> stream = timing ? timing->optionalMap(sensor) : std::nullopt;
+    const char* key = stream && !stream->has("latency_ms") && (stream->has("period_us") || stream->has("rate_Hz"))
+                          ? (stream->has("period_us") ? "period_us" : "rate_Hz")
+                          : "latency_ms";
+    throw InputError(n.file(), n.fieldPath(std::string("timing.") + sensor + "." + key), m.str());
+  };
+  const TactileGrid& g = s.gelsight.grid;
+  check("tactile", s.timing.tactile_period_us, s.timing.tactile_latency_us, 2.0 * 3 * g.width_px * g.height_px);
+  if (s.camera_enabled) {
+    const double px = static_cast<double>(s.camera.intrinsics.width_px) * s.camera.intrinsics.height_px;
+    check("camera", s.timing.camera_period_us, s.timing.camera_latency_us, px * (3 + 2));  // RGB bytes, depth uint16
+  }
 }
 
 }  // namespace
@@ -124,6 +158,7 @@ SensorRigSettings loadSensorRigSettings(const ConfigNode& n, TimeUs step_us) {
       grid.fail(grid.has(count) ? count : "mm_per_px", m.str());
     }
   }
+  checkImagesInFlight(n, s);
   return s;
 }
 

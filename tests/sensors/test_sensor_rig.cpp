@@ -394,6 +394,17 @@ TEST(SensorRig, ScenarioSensorSectionIsValidatedWithFieldNames) {
   EXPECT_NE(bad("sensors:\n  object_appearance: {albedo: [1, 2, 0]}\n").find("albedo': element 1: expected a number in [0, 1], found 2"),
             std::string::npos);
   EXPECT_NE(bad("sensors:\n  object_appearance: {gloss: 1}\n").find("unknown key"), std::string::npos);
+  // Images are held until delivered: a 2 kHz camera 1 s late held 2,001 frames (2.9 GiB at 640 x
+  // 480), each setting valid alone; at most 1 GiB per stream, the latency named (the period where
+  // only it was written).
+  EXPECT_NE(bad("sensors:\n  timing: {camera: {period_us: 500, latency_ms: 1000}}\n")
+                .find("field 'sensors.timing.camera.latency_ms': holds 2001 frames in flight"),
+            std::string::npos);
+  EXPECT_NE(bad("sensors:\n  timing: {camera: {period_us: 500}}\n  camera: {resolution: [4096, 4096]}\n")
+                .find("field 'sensors.timing.camera.period_us': holds 37 frames"),
+            std::string::npos);
+  EXPECT_EQ(bad("sensors:\n  timing: {camera: {period_us: 500, latency_ms: 100}}\n"), "");  // 0.29 GiB
+  EXPECT_EQ(bad("sensors:\n  camera_enabled: false\n  timing: {camera: {period_us: 500, latency_ms: 1000}}\n"), "");
 }
 
 // A glossy object (sensors.object_appearance) reaches the camera's scene, and under the default
