@@ -51,7 +51,7 @@ double encodeSrgb(double c) {
 
 // Per-pixel Gaussian draws must cost about a nanosecond (a 640x480 frame needs ~1.2 million), so
 // Box-Muller per draw is out. Instead: 4096 equiprobable quantiles of N(0, 1) (a stratified picture
-// of the distribution out to 3.5 sigma, small enough to stay in L1), indexed by 12-bit slices of a
+// of the distribution out to 3.67 sigma, small enough to stay in L1), indexed by 12-bit slices of a
 // counter-based hash (d435i_rows.h).
 const std::vector<float>& depthNoiseQuantiles() {
   static const std::vector<float> table = [] {
@@ -210,16 +210,23 @@ void D435iModel::applyDepth(const RenderOutput& render, std::uint64_t seed, std:
     std::uint16_t* out_row = depth_mm.data() + row;
     // Far side of a depth edge: the correlation window sees both surfaces. The common case (a
     // one-pixel band, away from the image border) runs vectorised; the rest pixel by pixel.
+    // The band: a jump between two neighbours k - 1 and k pixels away along a row or column (k <=
+    // band), the nearer surface beyond it. Each jump is judged between neighbours, as the
+    // correlation sees it: judged against this pixel's own depth, an oblique plane's slope over
+    // the band counted as a jump (edge_band_px 16 left 6 % of the plain scene valid).
     auto pixelByPixel = [&](int u) {
-      const float z = zr[u], thr = z - p.edge_rel * z;
+      const float z = zr[u];
       bool edge = false;
-      for (int b = 1; !edge && b <= band; ++b) {
-        auto nearer = [&](int uu, int yy) {
-          if (uu < 0 || uu >= W || yy < 0 || yy >= H) return false;
-          const float zn = Z[static_cast<std::size_t>(yy) * W + uu];
-          return zn > 0 && zn < thr;
-        };
-        edge = nearer(u - b, y) || nearer(u + b, y) || nearer(u, y - b) || nearer(u, y + b);
+      const auto at = [&](int uu, int yy) { return Z[static_cast<std::size_t>(yy) * W + uu]; };
+      for (const auto& [du, dv] : {std::pair{-1, 0}, std::pair{1, 0}, std::pair{0, -1}, std::pair{0, 1}}) {
+        float previous = z;
+        for (int b = 1; !edge && b <= band; ++b) {
+          const int uu = u + b * du, yy = y + b * dv;
+          if (uu < 0 || uu >= W || yy < 0 || yy >= H) break;
+          const float zn = at(uu, yy);
+          edge = zn > 0 && zn < previous - p.edge_rel * previous;
+          previous = zn;
+        }
       }
       const std::size_t i = static_cast<std::size_t>(u);
       out_row[u] = d435i_rows::depthValue(z, normal[i], uniform[i], mat + 4 * u, occluded[i] != 0 || edge, p);

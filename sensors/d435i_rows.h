@@ -55,9 +55,14 @@ inline std::uint16_t depthValue(float z, float normal, float u01, const std::uin
   const float cos_i = static_cast<float>(m[2]) * (1.0f / 255.0f);
   // Bitwise, not short-circuit: every pixel takes the same path, which the vectoriser needs.
   const bool specular = (m[1] >= p.spec_thr) & ((cos_i > p.cos_mirror) | (cos_i < p.cos_grazing));
-  const bool valid = (z > 0) & (z >= p.z_min) & (z <= p.z_max) & !ruled_out & !(u01 < p_drop) & !specular;
-  // Round half up; the value is positive where valid (z >= z_min > 0, the noise is < 4.3 sigma).
-  const float mm = (z + p.noise_k * z * z * normal) * 1000.0f + 0.5f;
+  // The range limits apply to the depth as measured (noise included): the stereo search finds no
+  // disparity beyond its range, so a noisy value below the minimum range is no return, not 1 mm
+  // (a coarse setting, subpixel 1 on a 1 mm baseline, had put 38k valid pixels below it).
+  const float z_measured = z + p.noise_k * z * z * normal;
+  const bool valid = (z > 0) & (z_measured >= p.z_min) & (z_measured <= p.z_max) & !ruled_out & !(u01 < p_drop) &
+                     !specular;
+  // Round half up; the value is positive where valid (z_measured >= z_min > 0).
+  const float mm = z_measured * 1000.0f + 0.5f;
   const float clamped = mm < 1.0f ? 1.0f : (mm > 65535.0f ? 65535.0f : mm);
   return valid ? static_cast<std::uint16_t>(clamped) : std::uint16_t{0};
 }

@@ -183,14 +183,57 @@ TEST(CameraDepth, RangeLimitsInvalidate) {
   RgbdCamera cam(s, sharedContext());
   Rng rng(5);
   EXPECT_NEAR(minRange_m(s), 404.6 * 0.05 / 126, 0.001);  // 0.1606 m
-  // Planes just inside and just outside each limit: all pixels valid, or none.
-  for (double z : {0.15, 0.17, 1.95, 2.05}) {
+  // Planes inside and outside each limit by 6 noise RMS or more (16 mm at 2 m): all pixels valid,
+  // or none. The limits apply to the depth as measured, noise included (below).
+  for (double z : {0.15, 0.17, 1.9, 2.1}) {
     RenderScene scene = frontLitScene();
     scene.meshes.push_back(square(1, z, 10.0, 0.5f));
     const CameraFrameMsg f = cam.capture(scene, 0, rng);
     const bool inside = z > 0.1606 && z < 2.0;
     EXPECT_EQ(std::count(f.depth_mm.begin(), f.depth_mm.end(), 0), inside ? 0 : 640 * 480) << "plane at " << z << " m";
   }
+}
+
+// Where the noise is coarse (subpixel 1 on a 1 mm baseline: 9 mm RMS at 6 cm) no valid pixel
+// reads below the minimum range: until 2026-12-26 the range was checked on the true depth and the
+// noisy value clamped to 1 mm, so a plane at 6 cm gave thousands of valid 1 mm readings.
+TEST(CameraDepth, NoValidDepthBelowTheMinimumRangeAsMeasured) {
+  CameraSettings s;
+  s.depth.stereo_occlusion = false;
+  s.depth.subpixel = 1.0;
+  s.depth.baseline_m = 0.001;
+  s.depth.min_range_m = 0.05;
+  RgbdCamera cam(s, sharedContext());
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 0.06, 1.0, 0.5f));
+  Rng rng(6);
+  const CameraFrameMsg f = cam.capture(scene, 0, rng);
+  int valid = 0, below = 0;
+  for (const std::uint16_t mm : f.depth_mm) valid += mm != 0, below += mm != 0 && mm < 50;
+  EXPECT_GT(valid, 100'000) << "the plane above the minimum range";
+  EXPECT_LT(valid, 640 * 480) << "some readings fall below it";
+  EXPECT_EQ(below, 0);
+}
+
+// A wide edge band takes the far side of real steps only: on a tilted plane alone (no step) it
+// changes nothing. Until 2026-12-26 each pixel was compared with the one a band away, so the
+// plane's own slope over 16 px (7 % at 60 deg) counted as a step and emptied it.
+TEST(CameraDepth, AWideEdgeBandLeavesATiltedPlaneAlone) {
+  RenderScene scene = frontLitScene();
+  RenderMesh m = square(1, 0.6, 0.3, 0.5f);
+  m.X_WM.linear() = Eigen::AngleAxisd(60 * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  scene.meshes.push_back(m);
+  std::vector<std::uint16_t> depth[2];
+  for (const int band : {1, 16}) {
+    CameraSettings s;
+    s.depth.stereo_occlusion = false;
+    s.depth.edge_band_px = band;
+    RgbdCamera cam(s, sharedContext());
+    Rng rng(7);
+    depth[band == 16] = cam.capture(scene, 0, rng).depth_mm;
+  }
+  EXPECT_GT(std::count_if(depth[0].begin(), depth[0].end(), [](std::uint16_t v) { return v != 0; }), 20'000);
+  EXPECT_EQ(depth[0], depth[1]);
 }
 
 // The weak-return dropout is a ramp, not a threshold: a grey plane whose IR return lies between
@@ -267,4 +310,166 @@ TEST(CameraNoise, SameSeedSameImagesDifferentSeedDifferentNoise) {
   // The next frame from the same stream is new noise, not a replay.
   const CameraFrameMsg fa2 = cam.capture(scene, 0, a);
   EXPECT_NE(fa.depth_mm, fa2.depth_mm);
+}
+
+// The rules below each survived a deliberate mutation (a constant changed by 20 %, a factor
+// dropped) against the earlier tests, which checked them only through the model's own parameter
+// and pixel functions or with tolerances wider than the change; these pin each one to its setting.
+namespace {
+// Lost fraction over hit pixels, and the dark-ramp prediction from the render's own material bytes.
+struct RampCheck {
+  double lost = 0, predicted = 0, n = 0;
+};
+RampCheck rampCheck(const CameraFrameMsg& f, const RenderOutput& gt, const CameraSettings& s) {
+  RampCheck c;
+  const double lo = s.depth.dark_return_lo, hi = s.depth.dark_return_hi;
+  for (std::size_t i = 0; i < f.depth_mm.size(); ++i) {
+    if (gt.depth_m[i] <= 0) continue;
+    const std::uint8_t* m = &gt.material[4 * i];
+    const double ret = m[0] / 255.0 * (1 - m[1] / 255.0) * (m[2] / 255.0);
+    c.predicted += std::clamp((hi - ret) / (hi - lo), 0.0, 1.0);
+    c.lost += f.depth_mm[i] == 0;
+    c.n += 1;
+  }
+  c.lost /= c.n;
+  c.predicted /= c.n;
+  return c;
+}
+}  // namespace
+
+// Rounded half up: a plane at 0.5 m reads 500.00 mm on average (truncation would give 499.5).
+TEST(CameraDepth, PlaneMeanIsUnbiased) {
+  CameraSettings s;
+  RgbdCamera cam(s, sharedContext());
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 0.5, 2.0, 0.5f));
+  Rng rng(1);
+  const DepthStats st = depthStats(cam.capture(scene, 0, rng).depth_mm);
+  EXPECT_NEAR(st.mean_mm, 500.0, 0.05);  // sampling error 0.002 mm
+}
+
+// A step just above edge_discontinuity (0.03) loses the far row beside it, one just below none.
+TEST(CameraDepth, EdgeDiscontinuityThreshold) {
+  for (const double rel : {0.034, 0.026}) {
+    CameraSettings s;
+    s.depth.stereo_occlusion = false;
+    RgbdCamera cam(s, sharedContext());
+    RenderScene scene = frontLitScene();
+    scene.meshes.push_back(square(1, 1.0, 3.0, 0.5f));
+    scene.meshes.push_back(square(2, 1.0 * (1 - rel), 2.0, 0.5f, 0, 2.0));  // lower half of the image, nearer
+    Rng rng(21);
+    const CameraFrameMsg f = cam.capture(scene, 0, rng);
+    const auto& z = cam.groundTruth().depth_m;
+    int adj = 0, adj_lost = 0, other_lost = 0;
+    for (int v = 1; v < 479; ++v)
+      for (int u = 0; u < 640; ++u) {
+        const std::size_t i = static_cast<std::size_t>(v) * 640 + u;
+        const bool far = z[i] > 0.999f;
+        const bool next_to_near = z[i + 640] < 0.99f;
+        if (far && next_to_near) { ++adj; adj_lost += f.depth_mm[i] == 0; }
+        else other_lost += f.depth_mm[i] == 0;
+      }
+    std::printf("edge rel %.3f: %d of %d far pixels beside the step lost, %d others\n", rel, adj_lost, adj, other_lost);
+    ASSERT_GT(adj, 600);
+    EXPECT_EQ(adj_lost, rel > s.depth.edge_discontinuity ? adj : 0) << rel;
+    EXPECT_EQ(other_lost, 0) << rel;
+  }
+}
+
+// The weak-return ramp between dark_return_lo and _hi, as configured, not as the defaults.
+TEST(CameraDepth, DarkRampFollowsConfiguredLoAndHi) {
+  CameraSettings s;
+  s.depth.stereo_occlusion = false;
+  s.depth.dark_return_lo = 0.10;
+  s.depth.dark_return_hi = 0.20;
+  RgbdCamera cam(s, sharedContext());
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 0.5, 2.0, 0.15f));
+  Rng rng(22);
+  const CameraFrameMsg f = cam.capture(scene, 0, rng);
+  const RampCheck c = rampCheck(f, cam.groundTruth(), s);
+  std::printf("lo/hi 0.1/0.2: lost %.3f, ramp %.3f\n", c.lost, c.predicted);
+  ASSERT_GT(c.predicted, 0.3);
+  EXPECT_NEAR(c.lost, c.predicted, 0.02);
+}
+
+// The IR return is albedo x (1 - specular) x cos(incidence): each factor counts.
+TEST(CameraDepth, WeakReturnIncludesTheSpecularFactor) {
+  CameraSettings s;
+  s.depth.stereo_occlusion = false;
+  RgbdCamera cam(s, sharedContext());
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 0.5, 2.0, 0.1f));
+  scene.meshes[0].specular = 0.4f;  // below the specular rule's threshold
+  Rng rng(23);
+  const CameraFrameMsg f = cam.capture(scene, 0, rng);
+  const RampCheck c = rampCheck(f, cam.groundTruth(), s);
+  std::printf("albedo 0.1, specular 0.4: lost %.3f, ramp %.3f\n", c.lost, c.predicted);
+  ASSERT_GT(c.predicted, 0.25);
+  EXPECT_NEAR(c.lost, c.predicted, 0.02);
+}
+
+TEST(CameraDepth, WeakReturnIncludesTheIncidence) {
+  CameraSettings s;
+  s.depth.stereo_occlusion = false;
+  RgbdCamera cam(s, sharedContext());
+  RenderScene scene = frontLitScene();
+  RenderMesh m = square(1, 0.6, 0.3, 0.12f);
+  m.X_WM.linear() = Eigen::AngleAxisd(60 * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  scene.meshes.push_back(m);
+  Rng rng(24);
+  const CameraFrameMsg f = cam.capture(scene, 0, rng);
+  const RampCheck c = rampCheck(f, cam.groundTruth(), s);
+  std::printf("tilted dark plane: %.0f px, lost %.3f, ramp %.3f\n", c.n, c.lost, c.predicted);
+  ASSERT_GT(c.predicted, 0.2);
+  EXPECT_NEAR(c.lost, c.predicted, 0.02);
+}
+
+// A glossy surface loses depth beyond specular_grazing_deg (70) and keeps it below.
+TEST(CameraDepth, GrazingSpecularLosesDepth) {
+  CameraSettings s;
+  s.depth.stereo_occlusion = false;
+  RgbdCamera cam(s, sharedContext());
+  RenderScene scene = frontLitScene();
+  RenderMesh m = square(1, 0.8, 0.3, 1.0f);
+  m.specular = 0.6f;
+  m.X_WM.linear() = Eigen::AngleAxisd(72 * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  scene.meshes.push_back(m);
+  Rng rng(25);
+  const CameraFrameMsg f = cam.capture(scene, 0, rng);
+  const auto& gt = cam.groundTruth();
+  int beyond = 0, beyond_valid = 0, inside = 0, inside_lost = 0;
+  for (std::size_t i = 0; i < f.depth_mm.size(); ++i) {
+    if (gt.depth_m[i] <= 0) continue;
+    const double deg = std::acos(gt.material[4 * i + 2] / 255.0) * 180 / M_PI;
+    if (deg > 71 && deg < 77) { ++beyond; beyond_valid += f.depth_mm[i] != 0; }
+    if (deg > 50 && deg < 69) { ++inside; inside_lost += f.depth_mm[i] == 0; }
+  }
+  std::printf("grazing: %d/%d valid beyond 71 deg, %d/%d lost at 50-69 deg\n", beyond_valid, beyond, inside_lost, inside);
+  ASSERT_GT(beyond, 1000);
+  ASSERT_GT(inside, 1000);
+  EXPECT_EQ(beyond_valid, 0);
+  EXPECT_EQ(inside_lost, 0);
+}
+
+// specular_threshold is inclusive and taken from the settings.
+TEST(CameraDepth, SpecularThresholdIsInclusiveAndWhereConfigured) {
+  const auto centreValid = [](double threshold, float specular) {
+    CameraSettings s;
+    s.depth.stereo_occlusion = false;
+    s.depth.specular_threshold = threshold;
+    RgbdCamera cam(s, sharedContext());
+    RenderScene scene = frontLitScene();
+    scene.meshes.push_back(square(1, 0.6, 2.0, 1.0f));
+    scene.meshes[0].specular = specular;
+    Rng rng(26);
+    const CameraFrameMsg f = cam.capture(scene, 0, rng);
+    int valid = 0;
+    for (int v = 230; v < 250; ++v)
+      for (int u = 310; u < 330; ++u) valid += f.depth_mm[static_cast<std::size_t>(v) * 640 + u] != 0;
+    return valid;
+  };
+  EXPECT_EQ(centreValid(0.6, 0.6f), 0);    // specular == threshold: can saturate
+  EXPECT_EQ(centreValid(0.5, 0.55f), 0);   // just above the default threshold
+  EXPECT_EQ(centreValid(0.6, 0.55f), 400); // just below a raised one
 }

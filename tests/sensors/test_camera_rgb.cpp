@@ -273,3 +273,112 @@ TEST(CameraRgb, SaturatedPixelsAreFlatFullScale) {
   const CameraFrameMsg g = bright.capture(scene, 0, rng);
   EXPECT_LT(std::count(g.rgb.begin(), g.rgb.end(), g.rgb[0]), static_cast<long>(g.rgb.size() / 4));
 }
+
+// The rules below each survived a deliberate mutation against the earlier tests; these pin them.
+// The background (nothing hit) is lit like the scene: light_scale, exposure and white balance.
+TEST(CameraRgb, BackgroundFollowsLightScaleExposureAndWhiteBalance) {
+  RenderScene scene;  // nothing hit: background 0.2 grey
+  const auto meanRgb = [&](const CameraSettings& s) {
+    RgbdCamera cam(s, sharedContext());
+    Rng rng(31);
+    const CameraFrameMsg f = cam.capture(scene, 0, rng);
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < f.rgb.size(); i += 3)
+      for (int c = 0; c < 3; ++c) sum[c] += decodeSrgb(f.rgb[i + c] / 255.0);
+    return Eigen::Vector3d(sum / static_cast<double>(f.rgb.size() / 3));
+  };
+  CameraSettings s;
+  s.rgb.enabled = false;
+  EXPECT_NEAR(meanRgb(s).y(), 0.2, 0.003);
+  s.rgb.light_scale = 0.5;
+  EXPECT_NEAR(meanRgb(s).y(), 0.1, 0.003);
+  s.rgb.light_scale = 1;
+  s.rgb.exposure = 2;
+  EXPECT_NEAR(meanRgb(s).y(), 0.4, 0.005);
+  s.rgb.exposure = 1;
+  s.rgb.illuminant_K = 3000;
+  const Eigen::Vector3d warm = meanRgb(s);
+  EXPECT_NEAR(warm.x() / warm.z(), 6.15, 0.2);
+}
+
+namespace {
+double renderCentre(const RenderScene& scene, const RenderCamera& cam, const ImagingParams& imaging) {
+  MeshRenderer r(sharedContext());
+  RenderOutput out;
+  r.render(scene, cam, imaging, out);
+  return decodeSrgb(out.rgba[4 * (24 * 64 + 32)] / 255.0);
+}
+}  // namespace
+
+// The glare lobe off the mirror direction, against Blinn-Phong with the shader's exponents.
+TEST(CameraRgb, BroadGlareLobeOffAxis) {
+  RenderCamera cam;
+  cam.intrinsics = d435iIntrinsics(64, 48);
+  ImagingParams imaging;
+  imaging.glare = 4.0f;
+  const double a = 70 * M_PI / 180, albedo = 0.5, specular = 0.5, shininess = 32, I = 0.5, ambient = 0.15;
+  RenderScene scene;
+  scene.ambient = Eigen::Vector3f::Constant(static_cast<float>(ambient));
+  Light l;
+  l.vector_W = Eigen::Vector3d(std::sin(a), 0, std::cos(a));
+  l.intensity = static_cast<float>(I);
+  scene.lights = {l};
+  RenderMesh m = square(1, 0.6, 1.0, static_cast<float>(albedo));
+  m.specular = static_cast<float>(specular);
+  m.shininess = static_cast<float>(shininess);
+  scene.meshes.push_back(m);
+  const double ndl = std::cos(a), ndh = std::cos(a / 2), broad = std::pow(ndh, shininess / 16);
+  const double expected = ambient * albedo + I * ndl * (albedo * (1 - specular) + specular * (std::pow(broad, 16) + 4.0 * broad));
+  const double got = renderCentre(scene, cam, imaging);
+  std::printf("off-axis glare: rendered %.4f, Blinn-Phong %.4f\n", got, expected);
+  EXPECT_NEAR(got, expected, 0.006);
+}
+
+// A posed camera and a point light placed relative to it render as with the identity pose.
+TEST(CameraRgb, LightsFollowTheCameraPose) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.3, 1, 0.2).normalized()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(0.3, 0.1, -0.2);
+  RenderCamera cam;
+  cam.intrinsics = d435iIntrinsics(64, 48);
+  cam.X_WC = T;
+  RenderScene scene;
+  scene.ambient = Eigen::Vector3f::Constant(0.15f);
+  Light lamp;
+  lamp.kind = Light::Kind::Point;
+  lamp.vector_W = T * Eigen::Vector3d(0.3, 0, 0);
+  lamp.intensity = 0.3f;
+  scene.lights = {lamp};
+  RenderMesh m = square(1, 0.6, 1.0, 0.5f);
+  m.X_WM = T * m.X_WM;
+  scene.meshes.push_back(m);
+  const double d2 = 0.3 * 0.3 + 0.6 * 0.6, ndl = 0.6 / std::sqrt(d2);
+  const double expected = 0.15 * 0.5 + 0.3 / d2 * ndl * 0.5;
+  const double got = renderCentre(scene, cam, ImagingParams{});
+  std::printf("posed camera, point light: rendered %.4f, expected %.4f\n", got, expected);
+  EXPECT_NEAR(got, expected, 0.006);
+}
+
+// Read and shot noise each follow their own setting, within 5 % (with the 1/12 of rounding).
+TEST(CameraRgb, ReadAndShotNoiseEachFollowTheirSetting) {
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(square(1, 0.6, 2.0, 0.5f));
+  const auto sdRed = [&](double read, double shot) {
+    CameraSettings s;
+    s.rgb.read_noise = read;
+    s.rgb.shot_noise = shot;
+    RgbdCamera cam(s, sharedContext());
+    Rng rng(33);
+    const CameraFrameMsg f = cam.capture(scene, 0, rng);
+    double n = 0, sum = 0, sum2 = 0;
+    for (std::size_t i = 0; i < f.rgb.size(); i += 3) n += 1, sum += f.rgb[i], sum2 += double(f.rgb[i]) * f.rgb[i];
+    const double mean = sum / n;
+    return std::sqrt(sum2 / n - mean * mean);
+  };
+  const double L = 0.575, slope = (1.055 / 2.4) * std::pow(L, -7.0 / 12.0) * 255.0;
+  const double read_only = std::sqrt(std::pow(0.01 * slope, 2) + 1.0 / 12), shot_only = std::sqrt(0.0004 * L * slope * slope + 1.0 / 12);
+  const double got_read = sdRed(0.01, 0), got_shot = sdRed(0, 0.0004);
+  std::printf("read only: sd %.3f (model %.3f); shot only: sd %.3f (model %.3f)\n", got_read, read_only, got_shot, shot_only);
+  EXPECT_NEAR(got_read, read_only, 0.05 * read_only);
+  EXPECT_NEAR(got_shot, shot_only, 0.05 * shot_only);
+}

@@ -70,12 +70,16 @@ std::vector<std::uint16_t> depthByDefinition(const RenderOutput& r, const Camera
       }
     }
     for (int u = 0; u < W; ++u) {
-      const float zu = z(u, y), thr = zu - p.edge_rel * zu;
+      const float zu = z(u, y);
+      // The band: a jump to a nearer surface between neighbours k - 1 and k pixels away along a row
+      // or column, k <= edge_band_px.
       bool edge = false;
-      for (int b = 1; b <= d.edge_band_px; ++b)
-        for (const auto& [du, dy] : {std::pair{-b, 0}, std::pair{b, 0}, std::pair{0, -b}, std::pair{0, b}}) {
-          const int uu = u + du, yy = y + dy;
-          if (uu >= 0 && uu < W && yy >= 0 && yy < H && z(uu, yy) > 0 && z(uu, yy) < thr) edge = true;
+      for (const auto& [du, dy] : {std::pair{-1, 0}, std::pair{1, 0}, std::pair{0, -1}, std::pair{0, 1}})
+        for (int k = 1; k <= d.edge_band_px; ++k) {
+          const int u1 = u + k * du, y1 = y + k * dy;
+          if (u1 < 0 || u1 >= W || y1 < 0 || y1 >= H) break;
+          const float zp = z(u1 - du, y1 - dy), zn = z(u1, y1);
+          if (zn > 0 && zn < zp - p.edge_rel * zp) edge = true;
         }
       const std::size_t i = static_cast<std::size_t>(y) * W + u;
       const std::uint64_t h = d435i_rows::hash64(seed, i);
@@ -121,8 +125,10 @@ TEST(D435iRows, WidthsThatDoNotSplitEvenlyMatchToo) {
 
 TEST(D435iRows, WiderEdgeBandAndNoOcclusionTakeThePixelPathAndMatch) {
   CameraSettings s;
-  s.depth.edge_band_px = 2;
-  expectKernelsMatchDefinition(160, 120, s);
+  for (const int band : {2, 5}) {
+    s.depth.edge_band_px = band;
+    expectKernelsMatchDefinition(160, 120, s);
+  }
   s.depth.edge_band_px = 1;
   s.depth.stereo_occlusion = false;
   expectKernelsMatchDefinition(160, 120, s);
