@@ -69,12 +69,15 @@ void finishDump(EpisodeDump& dump, bool camera_enabled, bool interrupted) {
                               : (dump.cameraFrames() > 0 ? ", depth_preview" + as + ".png and " : " and ") + sheet)
             << std::endl;
   // A period or latency as long as the episode is valid timing, but leaves its stream empty.
-  std::string empty;
-  if (dump.wrenchSamples() == 0) empty += " F/T";
-  if (dump.tactileFrames() == 0) empty += " tactile";
-  if (camera_enabled && dump.cameraFrames() == 0) empty += " camera";
+  std::vector<std::string> empty;
+  if (dump.wrenchSamples() == 0) empty.push_back("F/T");
+  if (dump.tactileFrames() == 0) empty.push_back("tactile");
+  if (camera_enabled && dump.cameraFrames() == 0) empty.push_back("camera");
+  std::string list;  // "F/T", "F/T or camera", "F/T, tactile or camera"
+  for (std::size_t i = 0; i < empty.size(); ++i)
+    list += (i == 0 ? "" : (i + 1 == empty.size() ? " or " : ", ")) + empty[i];
   if (!empty.empty())
-    std::cerr << "twin run: warning: no" << empty << " measurement was delivered in this episode (a period, phase or "
+    std::cerr << "twin run: warning: no " << list << " measurement was delivered in this episode (a period, phase or "
               << "latency in sensors.timing as long as the episode, or an episode ended early?)" << std::endl;
 }
 #endif
