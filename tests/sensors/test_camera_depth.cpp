@@ -335,6 +335,17 @@ RampCheck rampCheck(const CameraFrameMsg& f, const RenderOutput& gt, const Camer
   c.predicted /= c.n;
   return c;
 }
+
+// The ramp check of one mesh before the front-lit backdrop, stereo occlusion off.
+RampCheck rampOfMesh(CameraSettings s, const RenderMesh& mesh, std::uint64_t seed) {
+  s.depth.stereo_occlusion = false;
+  RgbdCamera cam(s, sharedContext());
+  RenderScene scene = frontLitScene();
+  scene.meshes.push_back(mesh);
+  Rng rng(seed);
+  const CameraFrameMsg f = cam.capture(scene, 0, rng);
+  return rampCheck(f, cam.groundTruth(), s);
+}
 }  // namespace
 
 // Rounded half up: a plane at 0.5 m reads 500.00 mm on average (truncation would give 499.5).
@@ -379,15 +390,9 @@ TEST(CameraDepth, EdgeDiscontinuityThreshold) {
 // The weak-return ramp between dark_return_lo and _hi, as configured, not as the defaults.
 TEST(CameraDepth, DarkRampFollowsConfiguredLoAndHi) {
   CameraSettings s;
-  s.depth.stereo_occlusion = false;
   s.depth.dark_return_lo = 0.10;
   s.depth.dark_return_hi = 0.20;
-  RgbdCamera cam(s, sharedContext());
-  RenderScene scene = frontLitScene();
-  scene.meshes.push_back(square(1, 0.5, 2.0, 0.15f));
-  Rng rng(22);
-  const CameraFrameMsg f = cam.capture(scene, 0, rng);
-  const RampCheck c = rampCheck(f, cam.groundTruth(), s);
+  const RampCheck c = rampOfMesh(s, square(1, 0.5, 2.0, 0.15f), 22);
   std::printf("lo/hi 0.1/0.2: lost %.3f, ramp %.3f\n", c.lost, c.predicted);
   ASSERT_GT(c.predicted, 0.3);
   EXPECT_NEAR(c.lost, c.predicted, 0.02);
@@ -395,31 +400,18 @@ TEST(CameraDepth, DarkRampFollowsConfiguredLoAndHi) {
 
 // The IR return is albedo x (1 - specular) x cos(incidence): each factor counts.
 TEST(CameraDepth, WeakReturnIncludesTheSpecularFactor) {
-  CameraSettings s;
-  s.depth.stereo_occlusion = false;
-  RgbdCamera cam(s, sharedContext());
-  RenderScene scene = frontLitScene();
-  scene.meshes.push_back(square(1, 0.5, 2.0, 0.1f));
-  scene.meshes[0].specular = 0.4f;  // below the specular rule's threshold
-  Rng rng(23);
-  const CameraFrameMsg f = cam.capture(scene, 0, rng);
-  const RampCheck c = rampCheck(f, cam.groundTruth(), s);
+  RenderMesh m = square(1, 0.5, 2.0, 0.1f);
+  m.specular = 0.4f;  // below the specular rule's threshold
+  const RampCheck c = rampOfMesh(CameraSettings{}, m, 23);
   std::printf("albedo 0.1, specular 0.4: lost %.3f, ramp %.3f\n", c.lost, c.predicted);
   ASSERT_GT(c.predicted, 0.25);
   EXPECT_NEAR(c.lost, c.predicted, 0.02);
 }
 
 TEST(CameraDepth, WeakReturnIncludesTheIncidence) {
-  CameraSettings s;
-  s.depth.stereo_occlusion = false;
-  RgbdCamera cam(s, sharedContext());
-  RenderScene scene = frontLitScene();
   RenderMesh m = square(1, 0.6, 0.3, 0.12f);
   m.X_WM.linear() = Eigen::AngleAxisd(60 * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  scene.meshes.push_back(m);
-  Rng rng(24);
-  const CameraFrameMsg f = cam.capture(scene, 0, rng);
-  const RampCheck c = rampCheck(f, cam.groundTruth(), s);
+  const RampCheck c = rampOfMesh(CameraSettings{}, m, 24);
   std::printf("tilted dark plane: %.0f px, lost %.3f, ramp %.3f\n", c.n, c.lost, c.predicted);
   ASSERT_GT(c.predicted, 0.2);
   EXPECT_NEAR(c.lost, c.predicted, 0.02);
