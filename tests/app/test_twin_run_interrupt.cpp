@@ -75,7 +75,7 @@ TEST(TwinRunInterrupt, CtrlCKeepsTheTraceAndDumpSoFarAndTheEarlierSummary) {
   EXPECT_GE(t_end, 1.0) << log;
   EXPECT_LT(t_end, 5.0) << log;
   // The dump was finished: its streams hold the frames up to the stop, and the contact sheet exists,
-  // under names of their own beside the earlier dump's (until 2026-12-26 they replaced its CSVs).
+  // under names of their own beside the earlier dump's (until 2026-12-25 they replaced its CSVs).
   EXPECT_TRUE(fs::exists(dump / "contact_sheet.interrupted.png")) << log;
   EXPECT_NEAR(lastTime(dump / "ft.interrupted.csv"), t_end, 0.05);
   EXPECT_GT(lastTime(dump / "tactile.interrupted.csv"), 0.5);

@@ -80,7 +80,7 @@ INSTANTIATE_TEST_SUITE_P(AllMethods, ClosedLoop,
                          ::testing::Values("full", "no_tactile", "no_semantic", "impedance", "vision_only"));
 
 // The impedance baseline waits for 0.9 of its constant force in the gripper's reading, in steps of
-// 0.92 N: 1.3 N reads 0.92 N, under 1.17 N, and until 2026-12-26 its load timed out after 3 s
+// 0.92 N: 1.3 N reads 0.92 N, under 1.17 N, and until 2026-12-25 its load timed out after 3 s
 // (reading without the half step the reading stands for, controller/motor_force_reading.h).
 TEST(ClosedLoopGripperReading, AConstantForceBetweenStepsIsReachedByTheImpedanceBaseline) {
   const Scenario s = loadScenario(std::string(TWIN_SOURCE_DIR) + "/assets/scenarios/default_grasp.yaml",

@@ -53,7 +53,7 @@ TEST(ScenarioControllerSection, ValuesReachTheControllerConfig) {
 }
 
 // ... and a file that is not there is an error naming its field, before a run makes any folder
-// (until 2026-12-26 it was found missing when the controller started, its message naming neither).
+// (until 2026-12-25 it was found missing when the controller started, its message naming neither).
 TEST(ScenarioControllerSection, RelativeFilesAreFoundBesideTheScenario) {
   const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "twin_controller_files";
   std::filesystem::create_directories(dir / "trials");

@@ -195,7 +195,7 @@ TEST(CameraDepth, RangeLimitsInvalidate) {
 }
 
 // Where the noise is coarse (subpixel 1 on a 1 mm baseline: 9 mm RMS at 6 cm) no valid pixel
-// reads below the minimum range: until 2026-12-26 the range was checked on the true depth and the
+// reads below the minimum range: until 2026-12-25 the range was checked on the true depth and the
 // noisy value clamped to 1 mm, so a plane at 6 cm gave thousands of valid 1 mm readings.
 TEST(CameraDepth, NoValidDepthBelowTheMinimumRangeAsMeasured) {
   CameraSettings s;
@@ -216,7 +216,7 @@ TEST(CameraDepth, NoValidDepthBelowTheMinimumRangeAsMeasured) {
 }
 
 // A wide edge band takes the far side of real steps only: on a tilted plane alone (no step) it
-// changes nothing. Until 2026-12-26 each pixel was compared with the one a band away, so the
+// changes nothing. Until 2026-12-25 each pixel was compared with the one a band away, so the
 // plane's own slope over 16 px (7 % at 60 deg) counted as a step and emptied it.
 TEST(CameraDepth, AWideEdgeBandLeavesATiltedPlaneAlone) {
   RenderScene scene = frontLitScene();

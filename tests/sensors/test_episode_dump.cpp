@@ -290,7 +290,7 @@ TEST(EpisodeDump, AnUnfinishedDumpRemovesWhatItMadeOnlyWhenItReceivedNothing) {
   EXPECT_FALSE(fs::exists(dir / "ft.csv.writing"));
   EXPECT_EQ(lines(dir / "ft.csv"), std::vector<std::string>{"earlier"});
   // A later run that fails before its first measurement leaves those .partial files as they are
-  // (until 2026-12-26 it emptied them on opening its own, then removed them).
+  // (until 2026-12-25 it emptied them on opening its own, then removed them).
   { EpisodeDump dump(dir.string()); }
   EXPECT_EQ(lines(dir / "ft.csv.partial").size(), 2u);
   EXPECT_FALSE(fs::exists(dir / "ft.csv.writing"));
@@ -332,7 +332,7 @@ TEST(EpisodeDump, ADumpThatCannotStartLeavesNothingOfItsOwn) {
   EXPECT_TRUE(fs::exists(dir / "tactile.csv.writing" / "x")) << "not the dump's: kept";
   fs::remove_all(dir);
   // Nor when its second folder cannot be made (a file holds tactile/'s name): the camera/ it
-  // had made goes (until 2026-12-26 the folders were made outside the clean-up).
+  // had made goes (until 2026-12-25 the folders were made outside the clean-up).
   fs::create_directories(dir);
   std::ofstream(dir / "tactile") << "a file";
   EXPECT_ANY_THROW(EpisodeDump dump(dir.string()));
