@@ -56,10 +56,6 @@ sensors::Light loadLight(const ConfigNode& n) {
   return l;
 }
 
-}  // namespace
-
-namespace {
-
 // Every image captured is held until its delivery, a latency later: latency / period of them at
 // once. A camera at 2 kHz with a 1 s latency held 2,000 frames (4.4 GB for a 1 s episode, and
 // tens of GB at a finer step), though each stream's period and latency are valid alone. At most
