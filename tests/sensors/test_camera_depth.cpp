@@ -48,6 +48,8 @@ TEST(CameraDepth, PlaneAtHalfMetreMatchesTheNoiseModel) {
   EXPECT_NEAR(rms_mm, 0.99, 0.01);  // 0.5^2 * 0.08 / (404.6 px * 0.05 m), the 640 x 480 mode
   std::printf("plane at 0.5 m: mean %.3f mm, sd %.3f mm, model RMS %.3f mm, %.0f valid\n", mean, sd, rms_mm, n);
   EXPECT_NEAR(mean, 500.0, 1.0);
+  // Rounded half up, the mean is unbiased (truncation would give 499.5); sampling error 0.002 mm.
+  EXPECT_NEAR(mean, 500.0, 0.05);
   // The image holds whole millimetres, whose rounding adds 1/12 mm^2 to the model's variance; 3 %
   // is ten times the sd's sampling error over 288,000 pixels and a quarter of what s = 0.07 would move.
   const double quantised_mm = std::sqrt(rms_mm * rms_mm + 1.0 / 12);
@@ -347,17 +349,6 @@ RampCheck rampOfMesh(CameraSettings s, const RenderMesh& mesh, std::uint64_t see
   return rampCheck(f, cam.groundTruth(), s);
 }
 }  // namespace
-
-// Rounded half up: a plane at 0.5 m reads 500.00 mm on average (truncation would give 499.5).
-TEST(CameraDepth, PlaneMeanIsUnbiased) {
-  CameraSettings s;
-  RgbdCamera cam(s, sharedContext());
-  RenderScene scene = frontLitScene();
-  scene.meshes.push_back(square(1, 0.5, 2.0, 0.5f));
-  Rng rng(1);
-  const DepthStats st = depthStats(cam.capture(scene, 0, rng).depth_mm);
-  EXPECT_NEAR(st.mean_mm, 500.0, 0.05);  // sampling error 0.002 mm
-}
 
 // A step just above edge_discontinuity (0.03) loses the far row beside it, one just below none.
 TEST(CameraDepth, EdgeDiscontinuityThreshold) {
